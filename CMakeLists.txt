@@ -11,9 +11,10 @@ option(LIKENESS_BUILD_TESTS "Build the test suite" ON)
 option(LIKENESS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Warnings for the project's own targets only (third-party headers are SYSTEM includes).
+# -Wno-missing-field-initializers: Vulkan structs are written `VkFoo info{VK_STRUCTURE_TYPE_FOO}`.
 add_library(likeness_warnings INTERFACE)
 target_compile_options(likeness_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror=return-type)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers -Werror=return-type)
 
 if(LIKENESS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -7,6 +7,13 @@ set(LIKENESS_TEST_DEFINES
   LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIKENESS_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
+add_library(likeness_test_support STATIC support/vulkan_test.cpp support/golden.cpp)
+target_include_directories(likeness_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(likeness_test_support PUBLIC engine avatar_common GTest::gtest)
+target_compile_definitions(likeness_test_support PUBLIC ${LIKENESS_TEST_DEFINES})
+
 add_subdirectory(engine)
 add_subdirectory(avatar)
+add_subdirectory(render)
 add_subdirectory(kiosk)
+add_subdirectory(cli)

@@ -1,0 +1,2 @@
+add_library(avatar_motion basis_file.cpp)
+target_link_libraries(avatar_motion PUBLIC avatar_common PRIVATE likeness_warnings)

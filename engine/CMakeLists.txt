@@ -1,0 +1,16 @@
+# engine: Vulkan only. No window system, no vision, no speech (see docs/architecture.md).
+add_library(engine
+  vk_check.cpp
+  context.cpp
+  memory.cpp
+  resources.cpp
+  frames.cpp
+  upload.cpp
+  pipeline.cpp
+  camera.cpp
+  motion_model_data.cpp
+  motion_pass.cpp
+  face_renderer.cpp
+  offscreen_presenter.cpp)
+target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm likeness_shaders PRIVATE Eigen3::Eigen likeness_warnings)

@@ -1,0 +1,11 @@
+#pragma once
+// Each `likeness` subcommand registers itself on the app; the work is in its module, these
+// files only parse options and report.
+#include <CLI/CLI.hpp>
+
+namespace likeness::cli {
+
+void add_info_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+
+}  // namespace likeness::cli

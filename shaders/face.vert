@@ -1,0 +1,16 @@
+#version 460
+// Face pass: the deformed positions come straight from the motion-model compute output.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/face_params.h"
+
+layout(push_constant) uniform Push { FaceParams params; };
+
+layout(location = 0) in vec4 position;  // compute output, w = 1
+layout(location = 1) in vec2 uv;
+
+layout(location = 0) out vec2 out_uv;
+
+void main() {
+  out_uv = uv;
+  gl_Position = params.clip_from_model * vec4(position.xyz, 1.0);
+}
