@@ -10,8 +10,9 @@
 //   f a b c                         M lines: zero-based vertex indices, counter-clockwise seen
 //                                   from the front (+z)
 //   set NAME K i0 i1 ... iK-1       optional named vertex sets (lips, eyes, jaw, silhouette, ...)
-// Loading validates everything (counts, finiteness, index range, duplicate set names) and throws
-// likeness::Error naming the file, the line and the cause.
+// Loading validates everything (counts, finiteness, index range, degenerate triangles, duplicate
+// set names, a vertex listed twice in a set) and throws likeness::Error naming the file, the line
+// and the cause. Records come in the order above; blank lines are ignored.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -42,8 +43,10 @@ std::string format_mesh(const Mesh& mesh);
 // Throws likeness::Error (prefixed by `source_name`) if the mesh is inconsistent.
 void validate_mesh(const Mesh& mesh, const std::string& source_name);
 
-// The committed prototype face (MediaPipe canonical face mesh, 468 vertices, with named sets),
-// located through the build-time path LIKENESS_SOURCE_DIR or next to the executable's data.
+// The committed prototype face (MediaPipe canonical face mesh, 468 vertices; open_prototype()
+// adds the named sets). `$LIKENESS_DATA_DIR/canonical_face.mesh` when that environment variable
+// is set and not empty (installed builds), else the source tree's
+// LIKENESS_SOURCE_DIR/avatar/prototype/canonical_face.mesh (development builds and tests).
 std::filesystem::path prototype_mesh_path();
 
 }  // namespace likeness::mesh
