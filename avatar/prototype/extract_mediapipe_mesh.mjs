@@ -36,6 +36,15 @@ function fail(message) {
   process.exit(1);
 }
 
+// A missing or unreadable input is a user error: say which file, not a stack trace.
+function readInput(path, encoding) {
+  try {
+    return readFileSync(path, encoding);
+  } catch (e) {
+    fail(`cannot read ${path}: ${e.code ?? e.message} (is the argument the unpacked npm "package" folder?)`);
+  }
+}
+
 // --- protobuf wire format -------------------------------------------------------------------
 
 class WireReader {
@@ -128,7 +137,7 @@ function decodeCanonicalMesh(bytes) {
 
 function findAssetRange(packageDir) {
   const loaderPath = join(packageDir, 'face_mesh_solution_packed_assets_loader.js');
-  const loader = readFileSync(loaderPath, 'utf8');
+  const loader = readInput(loaderPath, 'utf8');
   // The loader ends with loadPackage({...}); the argument is plain JSON.
   const match = loader.match(/loadPackage\((\{"files":.*?\})\);/s);
   if (!match) fail(`${loaderPath}: no loadPackage({"files": ...}) call found`);
@@ -208,12 +217,12 @@ function main() {
   const here = dirname(fileURLToPath(import.meta.url));
   const outPath = outArg ?? join(here, 'canonical_face.mesh');
 
-  const pkg = JSON.parse(readFileSync(join(packageDir, 'package.json'), 'utf8'));
+  const pkg = JSON.parse(readInput(join(packageDir, 'package.json'), 'utf8'));
   if (pkg.name !== '@mediapipe/face_mesh' || pkg.version !== PINNED_VERSION) {
     fail(`${packageDir} is ${pkg.name}@${pkg.version}, expected @mediapipe/face_mesh@${PINNED_VERSION}`);
   }
   const range = findAssetRange(packageDir);
-  const data = readFileSync(join(packageDir, 'face_mesh_solution_packed_assets.data'));
+  const data = readInput(join(packageDir, 'face_mesh_solution_packed_assets.data'));
   if (data.length < range.end) fail(`packed assets file is ${data.length} bytes, shorter than ${range.end}`);
   const mesh = decodeCanonicalMesh(data.subarray(range.start, range.end));
 
