@@ -9,8 +9,11 @@
 namespace likeness::mesh {
 
 // Every boundary loop (edges used by exactly one triangle), each as an ordered, closed vertex
-// cycle (first vertex not repeated), longest first. Throws likeness::Error if the boundary is not
-// a set of simple cycles (non-manifold).
+// cycle (first vertex not repeated), longest first. Deterministic: each loop starts at its
+// smallest vertex and runs the way its triangles wind it (counter-clockwise round the outer rim
+// of a counter-clockwise mesh, clockwise round holes); equal lengths keep smallest-start order.
+// Throws likeness::Error if the boundary is not a set of simple cycles (non-manifold: an edge
+// shared by three or more triangles, or a vertex on more than two boundary edges).
 std::vector<std::vector<uint32_t>> boundary_loops(const Mesh& mesh);
 
 // Removes the triangles all of whose vertices lie on `contour` (an ordered closed contour such
