@@ -63,6 +63,14 @@ const char* kNoDeviceHint =
 
 }  // namespace
 
+Validation default_validation() {
+#ifdef NDEBUG
+  return Validation::Off;
+#else
+  return Validation::IfAvailable;
+#endif
+}
+
 bool DeviceInfo::is_llvmpipe() const { return lower(name).find("llvmpipe") != std::string::npos; }
 
 std::string DeviceInfo::api_version_string() const {
@@ -135,7 +143,7 @@ void Context::create_instance(const ContextOptions& options) {
     throw VulkanError("the Vulkan loader does not support Vulkan 1.3.");
 
   Validation validation = options.validation;
-  if (const char* env = std::getenv("LIKENESS_VALIDATION"); env && validation != Validation::Required)
+  if (const char* env = std::getenv("LIKENESS_VALIDATION"); env && *env && validation != Validation::Required)
     validation = std::strcmp(env, "0") == 0 ? Validation::Off : Validation::IfAvailable;
   const bool layer_present = has_layer(kValidationLayer);
   if (validation == Validation::Required && !layer_present)

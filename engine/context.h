@@ -20,8 +20,12 @@ enum class Validation {
   Required,     // tests: a missing layer is an error
 };
 
+// Debug builds validate when the layer is installed; release builds do not (LIKENESS_VALIDATION=1
+// turns it on there too).
+Validation default_validation();
+
 struct ContextOptions {
-  Validation validation = Validation::IfAvailable;
+  Validation validation = default_validation();
   // Device choice: "" = best (discrete > integrated > virtual > CPU); otherwise an index into
   // the enumeration or a case-insensitive substring of the device name. The environment
   // variable LIKENESS_DEVICE overrides this when set.

@@ -14,7 +14,8 @@
 
 namespace likeness::engine {
 
-static_assert(sizeof(gpu::FaceParams) == 64, "FaceParams layout must match the GLSL block");
+static_assert(sizeof(gpu::FaceParams) == 80, "FaceParams layout must match the GLSL block");
+static_assert(offsetof(gpu::FaceParams, light) == 64);
 
 namespace {
 
@@ -133,7 +134,7 @@ void FaceRenderer::create_pipeline() {
   write.pImageInfo = &image_info;
   vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 
-  layout_ = make_pipeline_layout(context_, set_layout, VK_SHADER_STAGE_VERTEX_BIT, sizeof(gpu::FaceParams),
+  layout_ = make_pipeline_layout(context_, set_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(gpu::FaceParams),
                                  "face_pipeline_layout");
   const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_face_vert, "face_vert");
   const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
@@ -267,8 +268,8 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-  gpu::FaceParams params{input.clip_from_model};
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
+  gpu::FaceParams params{input.clip_from_model, input.light};
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
   const std::array<VkBuffer, 2> buffers{motion_.deformed_positions(), uvs_.get()};
   const std::array<VkDeviceSize, 2> offsets{0, 0};
   vkCmdBindVertexBuffers(cmd, 0, 2, buffers.data(), offsets.data());

@@ -40,6 +40,7 @@ struct FaceFrameInput {
   std::span<const float> mode_weights;   // alpha_k,t
   std::span<const float> blend_weights;  // blink etc.
   glm::mat4 clip_from_model{1.0f};
+  glm::vec4 light{0.3f, 0.4f, 1.0f, 0.0f};  // xyz towards the light, w = shading amount
 };
 
 class FaceRenderer {

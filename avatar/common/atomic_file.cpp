@@ -16,7 +16,13 @@ void write_file_atomically(const std::filesystem::path& path,
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Error("cannot create directory '" + dir.string() + "': " + ec.message());
-  const fs::path temp = dir / ("." + path.filename().string() + "." + std::to_string(::getpid()) + ".tmp");
+  // Appending piecewise (not "." + string) sidesteps GCC 12's false -Wrestrict at -O2.
+  std::string temp_name(".");
+  temp_name += path.filename().string();
+  temp_name += '.';
+  temp_name += std::to_string(::getpid());
+  temp_name += ".tmp";
+  const fs::path temp = dir / temp_name;
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error("cannot write '" + path.string() + "': the directory is not writable");

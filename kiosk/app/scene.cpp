@@ -67,6 +67,7 @@ RgbaImage render_still(engine::Context& context, const FaceScene& scene, const R
   input.mode_weights = request.mode_weights;
   input.blend_weights = request.blend_weights;
   input.clip_from_model = still_camera(scene, request.width, request.height);
+  input.light.w = request.shading;
   renderer->record(frame.cmd, input);
   presenter.record_handoff(frame, renderer->output());
   frames.submit();

@@ -36,6 +36,7 @@ struct StillRequest {
   uint32_t samples = 4;
   std::vector<float> mode_weights;
   std::vector<float> blend_weights;
+  float shading = 0.0f;  // 0: unlit (photographs); 1: Lambert preview of the bare mesh
 };
 
 // Renders one frame through the full frame loop (FrameRing + OffscreenPresenter) and reads it

@@ -18,6 +18,7 @@ void add_render_command(CLI::App& app) {
     std::string mesh, texture = "checker", basis, output;
     std::vector<float> alphas, blends;
     uint32_t width = 1024, height = 1024, samples = 4;
+    float shading = 0.0f;
   };
   auto options = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("render", "Render one frame of a face mesh offscreen to a PNG");
@@ -31,6 +32,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", options->width, "Output width in pixels")->capture_default_str()->check(CLI::Range(1, 16384));
   cmd->add_option("--height", options->height, "Output height in pixels")->capture_default_str()->check(CLI::Range(1, 16384));
   cmd->add_option("--samples", options->samples, "MSAA samples (1, 2, 4, 8)")->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd->add_option("--shading", options->shading, "Mix in Lambert shading, 0 (unlit, for photos) to 1")
+      ->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
   cmd->add_option("-o,--output", options->output, "Output PNG")->required();
   cmd->footer("Example: likeness render --texture checker --basis planted.basis --alphas 0.5,-0.2 -o face.png");
   cmd->callback([options] {
@@ -48,6 +51,7 @@ void add_render_command(CLI::App& app) {
     request.samples = options->samples;
     request.mode_weights = options->alphas;
     request.blend_weights = options->blends;
+    request.shading = options->shading;
     const RgbaImage image = app::render_still(context, scene, texture, request);
     save_png(image, options->output);
     std::printf("wrote %s (%ux%u, %s)\n", options->output.c_str(), image.width, image.height,

@@ -6,6 +6,9 @@
 LIKENESS_GPU_NAMESPACE_BEGIN
 struct FaceParams {
   mat4 clip_from_model;  // projection * view, Vulkan clip space (y down, depth 0..1)
+  // xyz: direction towards the light in model space; w: how much shading to mix in (0 = unlit,
+  // the photo's own lighting; 1 = Lambert, for previews of the bare prototype).
+  vec4 light;
 };
 LIKENESS_GPU_NAMESPACE_END
 

@@ -27,6 +27,7 @@ class GoldenFace : public test::VulkanTest {
     request.width = 512;
     request.height = 512;
     request.mode_weights = std::move(alphas);
+    request.shading = 1.0f;  // shaded, so that the surface shape (not only the UVs) is checked
     return app::render_still(context(), scene, make_uv_checker(512, 16), request);
   }
 };

@@ -1,0 +1,6 @@
+# Google Benchmark programs (release builds): figures go to docs/performance.md with the machine.
+find_package(benchmark REQUIRED)
+add_executable(engine_bench engine_bench.cpp)
+target_include_directories(engine_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(engine_bench PRIVATE likeness_app engine benchmark::benchmark likeness_warnings)
+set_target_properties(engine_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
