@@ -46,6 +46,11 @@ FaceRenderer::FaceRenderer(Context& context, const MotionModelData& model, const
                                   std::to_string(i) + " is out of range (" + std::to_string(model.vertex_count) +
                                   " vertices)");
   if (texture.width == 0 || texture.height == 0) throw std::invalid_argument("face texture is empty");
+  const uint32_t max_side = context.limits().maxImageDimension2D;
+  if (texture.width > max_side || texture.height > max_side)
+    throw std::invalid_argument("face texture is " + std::to_string(texture.width) + "x" +
+                                std::to_string(texture.height) + "; this device takes at most " +
+                                std::to_string(max_side) + " per side (scale the image down)");
 
   uvs_ = uploader_.make_buffer(std::as_bytes(std::span(mesh.uvs)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "face_uvs");
   indices_ = uploader_.make_buffer(std::as_bytes(std::span(mesh.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
