@@ -7,6 +7,14 @@ set(LIKENESS_TEST_DEFINES
   LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIKENESS_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
+# LeakSanitizer stays on for CPU-only tests. Vulkan tests turn it off: a module the driver
+# unloads at exit reports a small leak from an unknown module (seen: 19 bytes, lavapipe, Mesa
+# 22.3.6), which no suppression can name.
+set(LIKENESS_VULKAN_TEST_ENV "")
+if(LIKENESS_SANITIZE)
+  set(LIKENESS_VULKAN_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+
 add_library(likeness_test_support STATIC support/vulkan_test.cpp support/golden.cpp)
 target_include_directories(likeness_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_test_support PUBLIC engine avatar_common GTest::gtest)

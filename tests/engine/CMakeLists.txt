@@ -1,3 +1,3 @@
 add_executable(engine_tests context_test.cpp memory_test.cpp frames_test.cpp motion_pass_test.cpp)
 target_link_libraries(engine_tests PRIVATE likeness_test_support engine GTest::gtest_main likeness_warnings)
-gtest_discover_tests(engine_tests PROPERTIES LABELS "vulkan;unit" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(engine_tests PROPERTIES LABELS "vulkan;unit" DISCOVERY_TIMEOUT 60 ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
