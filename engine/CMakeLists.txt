@@ -10,6 +10,7 @@ add_library(engine
   camera.cpp
   motion_model_data.cpp
   motion_pass.cpp
+  face_bounds.cpp
   face_renderer.cpp
   offscreen_presenter.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -33,7 +33,8 @@ FaceRenderer::FaceRenderer(Context& context, const MotionModelData& model, const
       settings_(settings),
       samples_(pick_samples(settings.samples, context.info().color_depth_sample_counts)),
       uploader_(context),
-      motion_(context, uploader_, model) {
+      motion_(context, uploader_, model),
+      bounds_(model) {
   if (mesh.uvs.size() != size_t(model.vertex_count) * 2)
     throw std::invalid_argument("face mesh has " + std::to_string(mesh.uvs.size() / 2) + " texture coordinates for " +
                                 std::to_string(model.vertex_count) + " vertices");
@@ -239,6 +240,26 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
 
+  const VkExtent2D extent = resolved_.extent();
+  // With MSAA, only the face's conservative screen rectangle is cleared, rasterised and resolved
+  // at full sample rate; the rest of the output gets a cheap single-sample clear first.
+  VkRect2D area{{0, 0}, extent};
+  if (msaa) {
+    area = bounds_.screen_rect(input.clip_from_model, extent, input.mode_weights, input.blend_weights);
+    const bool whole = area.extent.width == extent.width && area.extent.height == extent.height;
+    if (!whole) {
+      clear_output(cmd);
+      if (area.extent.width == 0 || area.extent.height == 0) return;  // face off screen
+      VkMemoryBarrier2 after_clear{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+      after_clear.srcStageMask = after_clear.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+      after_clear.srcAccessMask = after_clear.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dep.memoryBarrierCount = 1;
+      dep.pMemoryBarriers = &after_clear;
+      vkCmdPipelineBarrier2(cmd, &dep);
+    }
+  }
+
   const glm::vec4 c = settings_.clear_color;
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = msaa ? color_msaa_.view() : resolved_.view();
@@ -258,9 +279,8 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
   depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
 
-  const VkExtent2D extent = resolved_.extent();
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
+  rendering.renderArea = area;
   rendering.layerCount = 1;
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &color;
@@ -268,7 +288,7 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
   vkCmdBeginRendering(cmd, &rendering);
 
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
+  const VkRect2D scissor = area;
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
@@ -280,6 +300,23 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
   vkCmdBindVertexBuffers(cmd, 0, 2, buffers.data(), offsets.data());
   vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+  vkCmdEndRendering(cmd);
+}
+
+void FaceRenderer::clear_output(VkCommandBuffer cmd) const {
+  const glm::vec4 c = settings_.clear_color;
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = resolved_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{c.r, c.g, c.b, c.a}};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, resolved_.extent()};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  vkCmdBeginRendering(cmd, &rendering);
   vkCmdEndRendering(cmd);
 }
 

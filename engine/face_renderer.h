@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
+#include "engine/face_bounds.h"
 #include "engine/handles.h"
 #include "engine/motion_model_data.h"
 #include "engine/motion_pass.h"
@@ -61,18 +62,21 @@ class FaceRenderer {
 
   const Image& output() const { return resolved_; }
   const MotionPass& motion() const { return motion_; }
+  const FaceBounds& bounds() const { return bounds_; }
   VkSampleCountFlagBits samples() const { return samples_; }
   VkExtent2D extent() const { return resolved_.extent(); }
 
  private:
   void create_targets(uint32_t width, uint32_t height);
   void create_pipeline();
+  void clear_output(VkCommandBuffer cmd) const;
 
   Context& context_;
   RenderSettings settings_;
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
   Uploader uploader_;  // declared before the passes that upload through it
   MotionPass motion_;
+  FaceBounds bounds_;
   Buffer uvs_, indices_;
   uint32_t index_count_ = 0;
   Image albedo_;

@@ -20,12 +20,13 @@ class GoldenFace : public test::VulkanTest {
     ASSERT_TRUE(context().info().is_llvmpipe())
         << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
   }
-  RgbaImage render(const std::optional<motion::Basis>& basis, std::vector<float> alphas) {
+  RgbaImage render(const std::optional<motion::Basis>& basis, std::vector<float> alphas, uint32_t width = 512,
+                   uint32_t height = 512) {
     const mesh::Mesh face = mesh::load_mesh(mesh::prototype_mesh_path());
     const app::FaceScene scene = app::make_face_scene(face, basis);
     app::StillRequest request;
-    request.width = 512;
-    request.height = 512;
+    request.width = width;
+    request.height = height;
     request.mode_weights = std::move(alphas);
     request.shading = 1.0f;  // shaded, so that the surface shape (not only the UVs) is checked
     return app::render_still(context(), scene, make_uv_checker(512, 16), request);
@@ -46,6 +47,20 @@ TEST_F(GoldenFace, DeformedByPlantedAlphas) {
   const RgbaImage image = render(test::planted_jaw_and_widen_basis(face), {1.0f, 1.0f});
   const auto result = test::compare_to_golden(image, "prototype_planted_alphas", kTolerance);
   EXPECT_TRUE(result.passed) << result.message;
+}
+
+// A wide frame: MSAA runs only in the face's screen rectangle, the sides get the single-sample
+// clear. The golden checks both, and the corners must be exactly the clear colour.
+TEST_F(GoldenFace, WideFrameWithPlantedAlphas) {
+  const mesh::Mesh face = mesh::load_mesh(mesh::prototype_mesh_path());
+  const RgbaImage image = render(test::planted_jaw_and_widen_basis(face), {1.0f, 1.0f}, 768, 432);
+  const auto result = test::compare_to_golden(image, "prototype_wide_planted_alphas", kTolerance);
+  EXPECT_TRUE(result.passed) << result.message;
+  const engine::RenderSettings defaults;
+  for (const size_t pixel : {size_t(0), size_t(767), size_t(431) * 768, size_t(432) * 768 - 1})
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(image.pixels[4 * pixel + c], static_cast<uint8_t>(std::lround(defaults.clear_color[c] * 255.0f)))
+          << "pixel " << pixel << " channel " << c;
 }
 
 // Negative control: the deformed render must not pass as the neutral golden, and zero alphas
