@@ -1,3 +1,5 @@
 add_subdirectory(common)
 add_subdirectory(mesh)
 add_subdirectory(motion)
+add_subdirectory(hmm)
+add_subdirectory(capture)

@@ -23,5 +23,7 @@ target_compile_definitions(likeness_test_support PUBLIC ${LIKENESS_TEST_DEFINES}
 add_subdirectory(engine)
 add_subdirectory(avatar)
 add_subdirectory(render)
+add_subdirectory(hmm)
+add_subdirectory(capture)
 add_subdirectory(kiosk)
 add_subdirectory(cli)
