@@ -1,3 +1,3 @@
-add_executable(motion_tests pca_align_test.cpp)
+add_executable(motion_tests pca_align_test.cpp tps_test.cpp)
 target_link_libraries(motion_tests PRIVATE avatar_motion GTest::gtest_main likeness_warnings)
 gtest_discover_tests(motion_tests PROPERTIES LABELS "unit;cpu")
