@@ -7,3 +7,18 @@ target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avata
 add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp)
 target_link_libraries(likeness PRIVATE likeness_app CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# window/: GLFW window, swapchain presenter, X11 screenshots (for the window tests).
+find_package(X11 REQUIRED)
+if(NOT X11_Xrandr_FOUND)
+  # glfw3native.h (for the X11 window handle) includes X11/extensions/Xrandr.h.
+  message(FATAL_ERROR "kiosk/window needs the Xrandr headers: apt-get install libxrandr-dev")
+endif()
+add_library(kiosk_window
+  window/glfw_window.cpp
+  window/letterbox.cpp
+  window/swapchain.cpp
+  window/swapchain_presenter.cpp
+  window/x11_screenshot.cpp)
+target_include_directories(kiosk_window PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kiosk_window PUBLIC engine avatar_common glfw PRIVATE X11::X11 likeness_warnings)
