@@ -64,3 +64,28 @@ TEST(LandmarkMap, CarriesDisplacementsOntoTheMesh) {
 
 }  // namespace
 }  // namespace likeness::motion
+
+#include "avatar/mesh/mesh_ops.h"
+#include "avatar/motion/blink_shape.h"
+
+namespace likeness::motion {
+namespace {
+
+TEST(BlinkShape, ClosesBothEyesAndMovesNothingFar) {
+  const Eigen::MatrixXd blink = blink_key_shape(prototype());
+  const auto& c = mesh::prototype_contours();
+  for (const auto* lids : {&c.left_eye_lids, &c.right_eye_lids}) {
+    // Mid upper lid (index 4 of the upper half) meets mid lower lid (index 12) when closed.
+    const uint32_t up = (*lids)[4], down = (*lids)[12];
+    const double gap_open = prototype().positions[up].y - prototype().positions[down].y;
+    const double gap_closed = gap_open + blink(up, 1) - blink(down, 1);
+    EXPECT_GT(gap_open, 0.2);
+    EXPECT_LT(std::abs(gap_closed), 0.05 * gap_open) << "eye does not close";
+  }
+  EXPECT_EQ(blink.row(1).norm(), 0.0);   // nose tip
+  EXPECT_EQ(blink.row(13).norm(), 0.0);  // upper inner lip
+  EXPECT_EQ(blink.col(2).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace likeness::motion
