@@ -111,3 +111,46 @@ TEST(MotionStage, HeadMotionAloneLeavesNothingToExplain) {
 
 }  // namespace
 }  // namespace likeness::train
+
+#include <filesystem>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/train/model_files.h"
+
+namespace likeness::train {
+namespace {
+
+TEST(ModelFiles, LandmarkModelAndAlphasRoundTrip) {
+  const auto dir = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "train";
+  LandmarkModel m;
+  m.reference = Eigen::Matrix2Xd::Random(2, 68);
+  m.modes = Eigen::MatrixXd::Random(136, 3);
+  m.variances = Eigen::Vector3d(3, 2, 1);
+  m.total_variance = 7.0;
+  save_landmark_model(m, dir / "landmarks.txt");
+  const LandmarkModel back = load_landmark_model(dir / "landmarks.txt");
+  EXPECT_LT((back.modes - m.modes).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((back.reference - m.reference).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(back.explained(2), 5.0 / 7.0, 1e-12);
+
+  std::vector<ClipAlphas> clips{{"bbaf2n", Eigen::MatrixXd::Random(75, 3)}, {"lgaz8p", Eigen::MatrixXd::Random(74, 3)}};
+  save_alphas(clips, 3, dir / "alphas.txt");
+  const auto loaded = load_alphas(dir / "alphas.txt");
+  ASSERT_EQ(loaded.size(), 2u);
+  EXPECT_EQ(loaded[1].id, "lgaz8p");
+  EXPECT_LT((loaded[1].alphas - clips[1].alphas).cwiseAbs().maxCoeff(), 1e-5);
+
+  // A truncated file is an error that names the file.
+  std::string text = read_file(dir / "alphas.txt");
+  text.resize(text.size() / 2);
+  write_file_atomically(dir / "truncated.txt", [&](std::ostream& out) { out << text; });
+  try {
+    load_alphas(dir / "truncated.txt");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated.txt"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace likeness::train

@@ -1,0 +1,148 @@
+#include "avatar/train/model_files.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/common/error.h"
+
+namespace likeness::train {
+namespace {
+
+class Reader {
+ public:
+  Reader(const std::string& text, std::string source) : in_(text), source_(std::move(source)) {}
+  std::istringstream line(const char* expecting) {
+    std::string l;
+    while (std::getline(in_, l)) {
+      ++number_;
+      if (!l.empty() && l[0] != '#') return std::istringstream(l);
+    }
+    fail(std::string("file ends early (truncated?) while expecting ") + expecting);
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
+  }
+  long keyed(const char* key, long lo, long hi) {
+    auto l = line(key);
+    std::string word;
+    long v = 0;
+    if (!(l >> word >> v) || word != key) fail(std::string("expected '") + key + " <number>'");
+    if (v < lo || v > hi) fail(std::string(key) + " " + std::to_string(v) + " is out of range");
+    return v;
+  }
+  void magic(const char* expected) {
+    auto l = line("the header");
+    std::string m;
+    int version = 0;
+    if (!(l >> m) || m != expected) fail(std::string("not a ") + expected + " file (bad magic)");
+    if (!(l >> version) || version != 1) fail("unsupported version (this build reads version 1)");
+  }
+  void numbers(Eigen::Ref<Eigen::VectorXd> out, const char* what) {
+    auto l = line(what);
+    for (Eigen::Index i = 0; i < out.size(); ++i)
+      if (!(l >> out[i]) || !std::isfinite(out[i])) fail(std::string("expected ") + std::to_string(out.size()) +
+                                                          " finite numbers for " + what);
+  }
+
+ private:
+  std::istringstream in_;
+  std::string source_;
+  int number_ = 0;
+};
+
+void save_text(const std::filesystem::path& path, const std::string& text) {
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace
+
+void save_landmark_model(const LandmarkModel& m, const std::filesystem::path& path) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "likeness-landmarks 1\npoints 68\nmodes " << m.modes.cols() << "\ntotal_variance " << m.total_variance
+      << "\nvariances";
+  for (Eigen::Index k = 0; k < m.variances.size(); ++k) out << ' ' << m.variances[k];
+  out << "\nreference\n";
+  for (int i = 0; i < 68; ++i) out << m.reference(0, i) << ' ' << m.reference(1, i) << '\n';
+  for (Eigen::Index k = 0; k < m.modes.cols(); ++k) {
+    out << "mode " << k + 1 << '\n';
+    for (int i = 0; i < 68; ++i) out << m.modes(2 * i, k) << ' ' << m.modes(2 * i + 1, k) << '\n';
+  }
+  save_text(path, out.str());
+}
+
+LandmarkModel load_landmark_model(const std::filesystem::path& path) {
+  Reader r(read_file(path), path.string());
+  r.magic("likeness-landmarks");
+  if (r.keyed("points", 68, 68) != 68) r.fail("expected 68 points");
+  const long n = r.keyed("modes", 1, 136);
+  LandmarkModel m;
+  {
+    auto l = r.line("total_variance");
+    std::string word;
+    if (!(l >> word >> m.total_variance) || word != "total_variance" || !(m.total_variance >= 0))
+      r.fail("expected 'total_variance <non-negative number>'");
+  }
+  {
+    auto l = r.line("variances");
+    std::string word;
+    l >> word;
+    if (word != "variances") r.fail("expected 'variances ...'");
+    m.variances.resize(n);
+    for (long k = 0; k < n; ++k)
+      if (!(l >> m.variances[k]) || !(m.variances[k] >= 0)) r.fail("expected " + std::to_string(n) + " variances");
+  }
+  if (r.line("reference").str() != "reference") r.fail("expected 'reference'");
+  m.reference.resize(2, 68);
+  for (int i = 0; i < 68; ++i) r.numbers(m.reference.col(i), "a reference point");
+  m.modes.resize(136, n);
+  for (long k = 0; k < n; ++k) {
+    if (r.line("a mode header").str() != "mode " + std::to_string(k + 1)) r.fail("expected 'mode " + std::to_string(k + 1) + "'");
+    for (int i = 0; i < 68; ++i) {
+      Eigen::Vector2d d;
+      r.numbers(d, "a mode point");
+      m.modes(2 * i, k) = d.x();
+      m.modes(2 * i + 1, k) = d.y();
+    }
+  }
+  return m;
+}
+
+void save_alphas(const std::vector<ClipAlphas>& clips, int modes, const std::filesystem::path& path) {
+  std::ostringstream out;
+  out.precision(7);
+  out << "likeness-alphas 1\nmodes " << modes << "\nclips " << clips.size() << '\n';
+  for (const auto& c : clips) {
+    out << "clip " << c.id << ' ' << c.alphas.rows() << '\n';
+    for (Eigen::Index f = 0; f < c.alphas.rows(); ++f) {
+      for (Eigen::Index k = 0; k < c.alphas.cols(); ++k) out << (k ? " " : "") << c.alphas(f, k);
+      out << '\n';
+    }
+  }
+  save_text(path, out.str());
+}
+
+std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path) {
+  Reader r(read_file(path), path.string());
+  r.magic("likeness-alphas");
+  const long n = r.keyed("modes", 1, 64);
+  const long count = r.keyed("clips", 0, 1'000'000);
+  std::vector<ClipAlphas> clips(static_cast<size_t>(count));
+  for (auto& c : clips) {
+    auto l = r.line("a clip header");
+    std::string word;
+    long frames = 0;
+    if (!(l >> word >> c.id >> frames) || word != "clip" || frames < 1 || frames > 100000)
+      r.fail("expected 'clip ID FRAMES'");
+    c.alphas.resize(frames, n);
+    for (long f = 0; f < frames; ++f) {
+      Eigen::VectorXd row(n);
+      r.numbers(row, "a frame's alphas");
+      c.alphas.row(f) = row.transpose();
+    }
+  }
+  return clips;
+}
+
+}  // namespace likeness::train

@@ -1,0 +1,37 @@
+#pragma once
+// Files of the motion stage (versioned text; loads validate and throw likeness::Error naming the
+// file, the line and the cause; saves are atomic):
+//
+//   likeness-landmarks 1          the landmark-space motion model (for evaluation and reports)
+//   points 68
+//   modes N
+//   total_variance T
+//   variances v1 ... vN
+//   reference                     68 lines "x y": the normalised reference shape (IOD = 1, y down)
+//   mode K                        N blocks of 68 lines "dx dy" (unit vectors over all 136 values)
+//
+//   likeness-alphas 1             per-frame motion parameters of the training clips
+//   modes N
+//   clips C
+//   clip ID FRAMES                C blocks of FRAMES lines of N numbers
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "avatar/train/motion_stage.h"
+
+namespace likeness::train {
+
+void save_landmark_model(const LandmarkModel& model, const std::filesystem::path& path);
+LandmarkModel load_landmark_model(const std::filesystem::path& path);
+
+struct ClipAlphas {
+  std::string id;
+  Eigen::MatrixXd alphas;  // frames x N
+};
+void save_alphas(const std::vector<ClipAlphas>& clips, int modes, const std::filesystem::path& path);
+std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path);
+
+}  // namespace likeness::train
