@@ -1,0 +1,238 @@
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/common/error.h"
+#include "avatar/hmm/model_file.h"
+
+namespace likeness::hmm {
+namespace {
+
+// Bounds that no real model reaches but that stop a corrupt count from allocating gigabytes.
+constexpr long long kMaxDim = 4096, kMaxCount = 10'000'000, kMaxMatrix = 66, kMaxPhones = 1000;
+
+class Reader {
+ public:
+  Reader(const std::string& text, const std::string& source) : in_(text), source_(source) {}
+
+  // The next non-blank, non-comment line split into words; `key` must be its first word.
+  const std::vector<std::string>& line(const std::string& key) {
+    std::string text;
+    while (std::getline(in_, text)) {
+      ++number_;
+      if (!text.empty() && text.back() == '\r') text.pop_back();
+      std::istringstream words(text);
+      words_.clear();
+      for (std::string w; words >> w;) words_.push_back(std::move(w));
+      if (words_.empty() || words_[0][0] == '#') continue;
+      if (!key.empty() && words_[0] != key) fail("expected '" + key + "', found '" + words_[0] + "'");
+      return words_;
+    }
+    fail("file ends early (truncated?) while expecting '" + key + "'");
+  }
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
+  }
+
+  void expect_words(size_t count, const std::string& what) const {
+    if (words_.size() != count)
+      fail(what + ": expected " + std::to_string(count - 1) + " values, found " + std::to_string(words_.size() - 1));
+  }
+
+  long long integer(size_t index, long long low, long long high, const std::string& what) const {
+    const std::string& w = words_.at(index);
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+    if (ec != std::errc() || end != w.data() + w.size()) fail(what + ": '" + w + "' is not an integer");
+    if (value < low || value > high)
+      fail(what + " " + w + " is out of range [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    return value;
+  }
+
+  double real(size_t index, const std::string& what) const {
+    const std::string& w = words_.at(index);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+    if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(value))
+      fail(what + ": '" + w + "' is not a finite number");
+    return value;
+  }
+
+  // "key v_1 .. v_dim" as a vector; positive values only when asked.
+  Eigen::VectorXd vector(const std::string& key, int dim, bool positive, const std::string& what) {
+    line(key);
+    expect_words(static_cast<size_t>(dim) + 1, what);
+    Eigen::VectorXd v(dim);
+    for (int d = 0; d < dim; ++d) {
+      v[d] = real(d + 1, what);
+      if (positive && v[d] <= 0.0) fail(what + " value " + std::to_string(d) + " is not positive");
+    }
+    return v;
+  }
+
+  long long count(const std::string& key, long long high) {
+    line(key);
+    expect_words(2, "'" + key + " <count>'");
+    return integer(1, 0, high, key);
+  }
+
+  const std::vector<std::string>& words() const { return words_; }
+
+  // True when only blank and comment lines remain.
+  bool at_end() {
+    for (std::string text; std::getline(in_, text);) {
+      ++number_;
+      const size_t first = text.find_first_not_of(" \t\r");
+      if (first != std::string::npos && text[first] != '#') return false;
+    }
+    return true;
+  }
+
+ private:
+  std::istringstream in_;
+  std::string source_;
+  std::vector<std::string> words_;
+  int number_ = 0;
+};
+
+void read_states(Reader& r, ModelSet& set) {
+  const long long states = r.count("states", kMaxCount);
+  set.states.resize(static_cast<size_t>(states));
+  for (long long s = 0; s < states; ++s) {
+    r.line("state");
+    r.expect_words(3, "'state <index> <occupancy>'");
+    r.integer(1, s, s, "state index");
+    State& state = set.states[s];
+    state.occupancy = r.real(2, "occupancy");
+    if (state.occupancy < 0.0) r.fail("occupancy is negative");
+    state.mean = r.vector("mean", set.dim, false, "state " + std::to_string(s) + " mean");
+    state.variance = r.vector("var", set.dim, true, "state " + std::to_string(s) + " variance");
+  }
+}
+
+void read_transitions(Reader& r, ModelSet& set) {
+  const long long count = r.count("transitions", kMaxCount);
+  for (long long t = 0; t < count; ++t) {
+    r.line("transition");
+    r.expect_words(3, "'transition <index> <size>'");
+    r.integer(1, t, t, "transition index");
+    const int k = static_cast<int>(r.integer(2, 3, kMaxMatrix, "transition matrix size"));
+    Eigen::MatrixXd a(k, k);
+    for (int i = 0; i < k; ++i) {
+      r.line("");
+      r.expect_words(static_cast<size_t>(k), "transition " + std::to_string(t) + " row " + std::to_string(i));
+      for (int j = 0; j < k; ++j) a(i, j) = r.real(j, "transition " + std::to_string(t));
+    }
+    if (const std::string why = check_transitions(a); !why.empty()) r.fail("transition " + std::to_string(t) + ": " + why);
+    set.transitions.push_back(std::move(a));
+  }
+}
+
+void read_hmms(Reader& r, ModelSet& set) {
+  const long long count = r.count("hmms", kMaxCount);
+  for (long long h = 0; h < count; ++h) {
+    const std::vector<std::string>& w = r.line("hmm");
+    if (w.size() < 4) r.fail("expected 'hmm <name> <transition> <n> <states...>'");
+    const std::string name = w[1];
+    Hmm model;
+    model.transition = static_cast<int>(
+        r.integer(2, 0, static_cast<long long>(set.transitions.size()) - 1, "HMM '" + name + "' transition index"));
+    const long long n = r.integer(3, 1, kMaxMatrix - 2, "HMM '" + name + "' state count");
+    r.expect_words(static_cast<size_t>(n) + 4, "HMM '" + name + "'");
+    if (set.transitions[model.transition].rows() != n + 2)
+      r.fail("HMM '" + name + "' has " + std::to_string(n) + " states but transition " +
+             std::to_string(model.transition) + " is for " + std::to_string(set.transitions[model.transition].rows() - 2));
+    for (long long k = 0; k < n; ++k)
+      model.states.push_back(static_cast<int>(r.integer(static_cast<size_t>(k) + 4, 0,
+                                                        static_cast<long long>(set.states.size()) - 1,
+                                                        "HMM '" + name + "' state index")));
+    if (!set.hmms.emplace(name, std::move(model)).second) r.fail("duplicate HMM '" + name + "'");
+  }
+}
+
+void read_questions(Reader& r, ModelSet& set) {
+  const long long count = r.count("questions", kMaxCount);
+  for (long long q = 0; q < count; ++q) {
+    const std::vector<std::string>& w = r.line("question");
+    if (w.size() < 4) r.fail("expected 'question <name> <L|R> <k> <phones...>'");
+    Question question;
+    question.name = w[1];
+    if (w[2] != "L" && w[2] != "R") r.fail("question '" + question.name + "': context must be L or R");
+    question.context = w[2] == "L" ? Context::Left : Context::Right;
+    const long long k = r.integer(3, 1, kMaxPhones, "question '" + question.name + "' phone count");
+    r.expect_words(static_cast<size_t>(k) + 4, "question '" + question.name + "'");
+    question.phones.assign(w.begin() + 4, w.end());
+    set.questions.push_back(std::move(question));
+  }
+}
+
+void read_trees(Reader& r, ModelSet& set) {
+  const long long count = r.count("trees", kMaxCount);
+  for (long long t = 0; t < count; ++t) {
+    r.line("tree");
+    r.expect_words(5, "'tree <centre> <position> <transition> <nodes>'");
+    StateTree tree;
+    tree.centre = r.words()[1];
+    tree.position = static_cast<int>(r.integer(2, 0, kMaxMatrix, "tree position"));
+    tree.transition = static_cast<int>(
+        r.integer(3, 0, static_cast<long long>(set.transitions.size()) - 1, "tree transition index"));
+    const long long nodes = r.integer(4, 1, kMaxCount, "tree node count");
+    for (long long n = 0; n < nodes; ++n) {
+      const std::vector<std::string>& w = r.line("");
+      TreeNode node;
+      if (w[0] == "leaf") {
+        r.expect_words(2, "'leaf <state>'");
+        node.state = static_cast<int>(r.integer(1, 0, static_cast<long long>(set.states.size()) - 1, "leaf state index"));
+      } else if (w[0] == "node") {
+        r.expect_words(4, "'node <question> <yes> <no>'");
+        node.question = static_cast<int>(
+            r.integer(1, 0, static_cast<long long>(set.questions.size()) - 1, "node question index"));
+        // Children come after their parent, which rules out cycles.
+        node.yes = static_cast<int>(r.integer(2, n + 1, nodes - 1, "node 'yes' child"));
+        node.no = static_cast<int>(r.integer(3, n + 1, nodes - 1, "node 'no' child"));
+      } else {
+        r.fail("expected 'node' or 'leaf', found '" + w[0] + "'");
+      }
+      tree.nodes.push_back(node);
+    }
+    set.trees.push_back(std::move(tree));
+  }
+}
+
+}  // namespace
+
+ModelSet parse_model_set(const std::string& text, const std::string& source, std::optional<int> expected_dim) {
+  Reader r(text, source);
+  {
+    const std::vector<std::string>& w = r.line("");
+    if (w[0] != "likeness-hmm") r.fail("not a likeness HMM file (bad magic '" + w[0] + "')");
+    if (w.size() != 2 || w[1] != std::to_string(kModelFileVersion))
+      r.fail("unsupported HMM file version '" + (w.size() > 1 ? w[1] : std::string()) + "' (this build reads version " +
+             std::to_string(kModelFileVersion) + ")");
+  }
+  ModelSet set;
+  set.dim = static_cast<int>(r.count("dim", kMaxDim));
+  if (set.dim == 0) r.fail("dimension must be positive");
+  if (expected_dim && *expected_dim != set.dim)
+    r.fail("model dimension " + std::to_string(set.dim) + " does not match the expected " + std::to_string(*expected_dim));
+  set.variance_floor = r.vector("floor", set.dim, true, "variance floor");
+  read_states(r, set);
+  read_transitions(r, set);
+  read_hmms(r, set);
+  read_questions(r, set);
+  read_trees(r, set);
+  r.line("end");
+  if (!r.at_end()) r.fail("unexpected content after 'end'");
+  // What a line-by-line reader cannot see: tree shapes, gaps in tree positions.
+  validate(set, source);
+  return set;
+}
+
+ModelSet load_model_set(const std::filesystem::path& path, std::optional<int> expected_dim) {
+  return parse_model_set(read_file(path), path.string(), expected_dim);
+}
+
+}  // namespace likeness::hmm
