@@ -1,0 +1,56 @@
+// Triphone names, cross-word transcriptions with SIL context-free, cloning with tied transitions.
+#include <gtest/gtest.h>
+
+#include "avatar/common/error.h"
+#include "avatar/hmm/triphones.h"
+
+namespace likeness::hmm {
+namespace {
+
+TEST(Triphones, NamesRoundTrip) {
+  EXPECT_EQ(triphone_name("B", "IH1", "N"), "B-IH1+N");
+  EXPECT_EQ(triphone_name("", "IH1", "N"), "IH1+N");
+  EXPECT_EQ(triphone_name("B", "IH1", ""), "B-IH1");
+  const TriphoneName t = parse_triphone("SIL-B+IH1");
+  EXPECT_EQ(t.left, "SIL");
+  EXPECT_EQ(t.centre, "B");
+  EXPECT_EQ(t.right, "IH1");
+  EXPECT_EQ(parse_triphone("AA1").centre, "AA1");
+  EXPECT_EQ(context_phone(parse_triphone("AA1+T"), Context::Left), "SIL");
+}
+
+TEST(Triphones, CrossWordContextsAndContextFreeSil) {
+  // "bin blue" with a pause after bin: B IH1 N | SIL | B L UW1.
+  const std::vector<std::string> phones = {"SIL", "B", "IH1", "N", "SIL", "B", "L", "UW1", "SIL"};
+  EXPECT_EQ(triphone_transcription(phones),
+            (std::vector<std::string>{"SIL", "SIL-B+IH1", "B-IH1+N", "IH1-N+SIL", "SIL", "SIL-B+L", "B-L+UW1",
+                                      "L-UW1+SIL", "SIL"}));
+  // No pause: the context crosses the word boundary.
+  const std::vector<std::string> joined = {"N", "B", "L"};
+  EXPECT_EQ(triphone_transcription(joined), (std::vector<std::string>{"SIL-N+B", "N-B+L", "B-L+SIL"}));
+}
+
+TEST(Triphones, ClonesCopyStatesAndTieTransitions) {
+  ModelSet set;
+  set.dim = 2;
+  set.variance_floor = Eigen::VectorXd::Constant(2, 1e-3);
+  add_model(set, "B", left_to_right_transitions(2));
+  add_model(set, "SIL", left_to_right_transitions(3));
+  set.states[0].mean << 1.0, 2.0;
+  const std::vector<std::vector<std::string>> transcriptions = {
+      triphone_transcription(std::vector<std::string>{"SIL", "B", "B", "SIL"})};
+  EXPECT_EQ(clone_triphones(set, transcriptions), 2);  // SIL-B+B, B-B+SIL
+  EXPECT_EQ(clone_triphones(set, transcriptions), 0) << "already there";
+  const Hmm& tri = set.hmm("SIL-B+B");
+  EXPECT_EQ(tri.transition, set.hmm("B").transition);
+  ASSERT_EQ(tri.states.size(), 2u);
+  EXPECT_NE(tri.states[0], set.hmm("B").states[0]) << "own copy of each state";
+  EXPECT_EQ(set.states[tri.states[0]].mean, set.states[0].mean);
+  EXPECT_EQ(set.states.size(), 5u + 4u);
+  EXPECT_NO_THROW(validate(set, "test"));
+  const std::vector<std::vector<std::string>> unknown = {{"SIL-Q+B"}};
+  EXPECT_THROW(clone_triphones(set, unknown), Error);
+}
+
+}  // namespace
+}  // namespace likeness::hmm
