@@ -36,18 +36,14 @@ FrameRing::FrameRing(Context& context) : context_(context) {
     context.set_name(fence, VK_OBJECT_TYPE_FENCE, "fence" + suffix);
 
     VkSemaphoreCreateInfo sem_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VkSemaphore acquired, rendered;
+    VkSemaphore acquired;
     VK_CHECK(vkCreateSemaphore(device, &sem_info, nullptr, &acquired));
-    VK_CHECK(vkCreateSemaphore(device, &sem_info, nullptr, &rendered));
     slot.acquired = UniqueSemaphore(device, acquired);
-    slot.rendered = UniqueSemaphore(device, rendered);
     context.set_name(acquired, VK_OBJECT_TYPE_SEMAPHORE, "acquired" + suffix);
-    context.set_name(rendered, VK_OBJECT_TYPE_SEMAPHORE, "rendered" + suffix);
 
     slot.frame.slot = i;
     slot.frame.fence = fence;
     slot.frame.acquired = acquired;
-    slot.frame.rendered = rendered;
   }
 }
 

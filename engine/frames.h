@@ -21,8 +21,9 @@ struct FrameContext {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   uint32_t slot = 0;
   uint64_t number = 0;                     // frames begun before this one
-  VkSemaphore acquired = VK_NULL_HANDLE;   // for a swapchain presenter to signal on acquire
-  VkSemaphore rendered = VK_NULL_HANDLE;   // for a swapchain presenter to wait on at present
+  // For a swapchain presenter to signal on acquire. (Present waits need one semaphore per
+  // swapchain image, not per frame slot, so the presenter owns those.)
+  VkSemaphore acquired = VK_NULL_HANDLE;
   VkFence fence = VK_NULL_HANDLE;
 };
 
@@ -65,7 +66,7 @@ class FrameRing {
   struct Slot {
     UniqueCommandPool pool;
     UniqueFence fence;
-    UniqueSemaphore acquired, rendered;
+    UniqueSemaphore acquired;
     FrameContext frame;
     bool submitted = false;
     std::vector<std::unique_ptr<RetiredBase>> retired;

@@ -6,4 +6,4 @@ add_executable(avatar_mesh_tests
   prototype_face_test.cpp)
 target_link_libraries(avatar_mesh_tests PRIVATE avatar_mesh GTest::gtest_main likeness_warnings)
 target_compile_definitions(avatar_mesh_tests PRIVATE ${LIKENESS_TEST_DEFINES})
-gtest_discover_tests(avatar_mesh_tests PROPERTIES LABELS "unit;cpu")
+likeness_discover_tests(avatar_mesh_tests LABELS unit cpu)
