@@ -68,7 +68,7 @@ class Reader {
     Eigen::VectorXd v(dim);
     for (int d = 0; d < dim; ++d) {
       v[d] = real(d + 1, what);
-      if (positive && v[d] <= 0.0) fail(what + " value " + std::to_string(d) + " is not positive");
+      if (positive && v[d] <= 0.0) fail(what + " value " + std::to_string(d) + " is " + words_[d + 1] + ", not positive");
     }
     return v;
   }
@@ -80,6 +80,12 @@ class Reader {
   }
 
   const std::vector<std::string>& words() const { return words_; }
+
+  // Records are numbered 0, 1, ... in order; a gap or a swap means a damaged file.
+  void sequence_number(size_t index, long long expected, const std::string& what) const {
+    if (words_.at(index) != std::to_string(expected))
+      fail("expected " + what + " " + std::to_string(expected) + ", found " + words_.at(index));
+  }
 
   // True when only blank and comment lines remain.
   bool at_end() {
@@ -104,7 +110,7 @@ void read_states(Reader& r, ModelSet& set) {
   for (long long s = 0; s < states; ++s) {
     r.line("state");
     r.expect_words(3, "'state <index> <occupancy>'");
-    r.integer(1, s, s, "state index");
+    r.sequence_number(1, s, "state index");
     State& state = set.states[s];
     state.occupancy = r.real(2, "occupancy");
     if (state.occupancy < 0.0) r.fail("occupancy is negative");
@@ -118,13 +124,17 @@ void read_transitions(Reader& r, ModelSet& set) {
   for (long long t = 0; t < count; ++t) {
     r.line("transition");
     r.expect_words(3, "'transition <index> <size>'");
-    r.integer(1, t, t, "transition index");
+    r.sequence_number(1, t, "transition index");
     const int k = static_cast<int>(r.integer(2, 3, kMaxMatrix, "transition matrix size"));
     Eigen::MatrixXd a(k, k);
     for (int i = 0; i < k; ++i) {
       r.line("");
       r.expect_words(static_cast<size_t>(k), "transition " + std::to_string(t) + " row " + std::to_string(i));
       for (int j = 0; j < k; ++j) a(i, j) = r.real(j, "transition " + std::to_string(t));
+      // Row sums here, so the error names the row's line; the rest of the structure below.
+      if (i + 1 < k && std::abs(a.row(i).sum() - 1.0) > 1e-6)
+        r.fail("transition " + std::to_string(t) + " row " + std::to_string(i) + " sums to " +
+               std::to_string(a.row(i).sum()) + ", not 1");
     }
     if (const std::string why = check_transitions(a); !why.empty()) r.fail("transition " + std::to_string(t) + ": " + why);
     set.transitions.push_back(std::move(a));
