@@ -1,5 +1,6 @@
 #include "avatar/motion/landmark_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "avatar/common/error.h"
@@ -55,11 +56,23 @@ LandmarkToMesh::LandmarkToMesh(const mesh::Mesh& prototype) : iod_(prototype_iod
   const auto n = static_cast<Eigen::Index>(prototype.vertex_count());
   vertex_xy_.resize(n, 2);
   for (Eigen::Index v = 0; v < n; ++v) vertex_xy_.row(v) << prototype.positions[v].x, prototype.positions[v].y;
-  Eigen::MatrixX2d centres(kLandmarkCount, 2);
+  // Controls: the 68 landmark vertices, plus the silhouette above the brows held still (the
+  // skull is rigid once head motion is removed; without them the spline's affine part would
+  // stretch the forehead whenever the jaw moves).
+  std::vector<uint32_t> anchors;
+  float brow_top = -1e9f;
+  for (int i = 17; i <= 26; ++i) brow_top = std::max(brow_top, prototype.positions[ibug68_to_prototype()[size_t(i)]].y);
+  for (uint32_t v : mesh::prototype_contours().silhouette)
+    if (prototype.positions[v].y > brow_top) anchors.push_back(v);
+  const auto controls = static_cast<Eigen::Index>(kLandmarkCount + anchors.size());
+  Eigen::MatrixX2d centres(controls, 2);
   for (int i = 0; i < kLandmarkCount; ++i) centres.row(i) = vertex_xy_.row(ibug68_to_prototype()[size_t(i)]);
-  // The spline is linear in its control values: fit it once to the identity (68 unit impulses)
-  // and keep the V x 68 matrix, so each mode costs one matrix product.
-  const ThinPlateSpline basis(centres, Eigen::MatrixXd::Identity(kLandmarkCount, kLandmarkCount));
+  for (size_t a = 0; a < anchors.size(); ++a) centres.row(kLandmarkCount + long(a)) = vertex_xy_.row(anchors[a]);
+  // The spline is linear in its control values: fit it once to unit impulses at the landmarks
+  // (the anchors' values are always zero) and keep the V x 68 matrix.
+  Eigen::MatrixXd impulses = Eigen::MatrixXd::Zero(controls, kLandmarkCount);
+  impulses.topRows(kLandmarkCount).setIdentity();
+  const ThinPlateSpline basis(centres, impulses);
   kernel_map_ = basis.evaluate(vertex_xy_);
 }
 

@@ -35,7 +35,8 @@ double prototype_iod(const mesh::Mesh& prototype);
 // Carries a displacement of the 68 landmarks (2 x 68, normalised: IOD = 1, image y down) onto
 // every vertex of the prototype: scaled by the prototype's IOD, y flipped, no depth motion (the
 // paper flattens the model to 2D for photographs), and interpolated from the 68 corresponding
-// vertices by a thin-plate spline over the mesh's (x, y). Returns V x 3.
+// vertices by a thin-plate spline over the mesh's (x, y), with the silhouette above the brows
+// held still. Returns V x 3.
 class LandmarkToMesh {
  public:
   explicit LandmarkToMesh(const mesh::Mesh& prototype);

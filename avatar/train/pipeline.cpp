@@ -1,0 +1,117 @@
+#include "avatar/train/pipeline.h"
+
+#include <algorithm>
+#include <set>
+
+#include "avatar/capture/dataset_tracker.h"
+#include "avatar/capture/grid_corpus.h"
+#include "avatar/capture/track_file.h"
+#include "avatar/common/error.h"
+#include "avatar/mesh/mesh.h"
+#include "avatar/motion/basis_file.h"
+#include "avatar/train/model_files.h"
+#include "avatar/train/motion_stage.h"
+
+namespace likeness::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool wants(const TrainOptions& o, const std::string& stage) {
+  return std::find(o.stages.begin(), o.stages.end(), stage) != o.stages.end();
+}
+
+// True when every output exists and is newer than every input.
+bool fresh(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  fs::file_time_type oldest_output = fs::file_time_type::max();
+  for (const auto& o : outputs) {
+    if (!fs::exists(o, ec)) return false;
+    oldest_output = std::min(oldest_output, fs::last_write_time(o, ec));
+  }
+  for (const auto& i : inputs)
+    if (fs::exists(i, ec) && fs::last_write_time(i, ec) > oldest_output) return false;
+  return true;
+}
+
+}  // namespace
+
+TrainReport run_training(const TrainOptions& options) {
+  TrainReport report;
+  const fs::path work = options.work_dir.empty() ? options.model_dir / "work" : options.work_dir;
+  const fs::path tracks_dir = work / "tracks";
+
+  // The corpus: good clips sorted by id, bad files listed with their reasons.
+  capture::Corpus corpus = capture::read_corpus(options.data_dir);
+  report.corpus_errors = corpus.errors.size();
+  for (const auto& e : corpus.errors) options.log("warning: " + e.path.string() + ": " + e.reason);
+  if (options.limit > 0 && corpus.clips.size() > size_t(options.limit)) corpus.clips.resize(size_t(options.limit));
+  report.clips_listed = corpus.clips.size();
+  if (corpus.clips.empty()) throw Error("no usable clips in '" + options.data_dir.string() + "'");
+  options.log("corpus: " + std::to_string(corpus.clips.size()) + " clips, " + std::to_string(corpus.errors.size()) +
+              " bad files");
+
+  // Stage track (the tracker reuses fresh cache files, so a rerun only tracks what is missing).
+  std::vector<ClipInput> inputs;
+  if (wants(options, "track") || wants(options, "motion")) {
+    std::vector<capture::ClipJob> jobs;
+    for (const auto& c : corpus.clips) jobs.push_back({c.id, c.video});
+    capture::DatasetOptions track_options;
+    track_options.cache_dir = tracks_dir;
+    track_options.threads = options.threads;
+    if (options.progress)
+      track_options.progress = [&](size_t done, size_t total) { options.progress("track", done, total); };
+    const capture::DatasetResult tracked = capture::track_clips(jobs, track_options);
+    options.log(capture::format_summary(tracked.summary));
+    report.tracked = tracked.summary.tracked;
+    report.dropped = tracked.summary.dropped;
+    report.failed = tracked.summary.failed;
+    report.from_cache = tracked.summary.from_cache;
+    for (size_t i = 0; i < tracked.clips.size(); ++i)
+      if (tracked.clips[i].outcome == capture::ClipOutcome::kTracked)
+        inputs.push_back({corpus.clips[i].id, tracked.clips[i].track, corpus.clips[i].words});
+  }
+
+  // Stage motion.
+  if (wants(options, "motion")) {
+    const fs::path basis_path = options.model_dir / "motion_basis.txt";
+    const fs::path landmarks_path = options.model_dir / "landmarks.txt";
+    const fs::path alphas_path = work / "alphas.txt";
+    std::vector<fs::path> track_files;
+    for (const auto& c : inputs) track_files.push_back(capture::cache_path(tracks_dir, c.id));
+    bool up_to_date = fresh({basis_path, landmarks_path, alphas_path}, track_files);
+    if (up_to_date) {
+      // The same clips as now? (A different --limit changes the set.)
+      std::set<std::string> have;
+      for (const auto& a : load_alphas(alphas_path)) have.insert(a.id);
+      std::set<std::string> want;
+      for (const auto& c : inputs) want.insert(c.id);
+      up_to_date = have == want;
+    }
+    if (up_to_date) {
+      options.log("motion: outputs are up to date, skipped");
+      report.skipped_stages.push_back("motion");
+      const LandmarkModel model = load_landmark_model(landmarks_path);
+      for (int k = 1; k <= model.modes.cols(); ++k) report.explained.push_back(model.explained(k));
+    } else {
+      if (inputs.empty()) throw Error("motion stage: no clip was tracked");
+      const mesh::Mesh prototype = mesh::load_mesh(mesh::prototype_mesh_path());
+      const MotionStageResult motion = run_motion_stage(inputs, prototype, options.modes);
+      report.frames_used = motion.frames_used;
+      for (int k = 1; k <= options.modes; ++k) report.explained.push_back(motion.landmarks.explained(k));
+      motion::save_basis(motion.basis, basis_path);
+      save_landmark_model(motion.landmarks, landmarks_path);
+      std::vector<ClipAlphas> alphas;
+      for (const auto& c : motion.clips) alphas.push_back({c.id, c.alphas});
+      save_alphas(alphas, options.modes, alphas_path);
+      char line[160];
+      std::snprintf(line, sizeof line, "motion: %zu clips, %zu frames; variance explained by 3 / 9 modes: %.1f%% / %.1f%%",
+                    motion.clips.size(), motion.frames_used, 100.0 * motion.landmarks.explained(3),
+                    100.0 * motion.landmarks.explained(options.modes));
+      options.log(line);
+    }
+  }
+  return report;
+}
+
+}  // namespace likeness::train
