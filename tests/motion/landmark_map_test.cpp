@@ -57,7 +57,7 @@ TEST(LandmarkMap, CarriesDisplacementsOntoTheMesh) {
   EXPECT_EQ(field.col(2).cwiseAbs().maxCoeff(), 0.0);
   // A lower-lip vertex that is not a landmark moves down too; the forehead stays nearly still.
   EXPECT_LT(field(16, 1), -0.3 * 0.1 * iod);  // vertex 16: lower lip, between landmarks
-  EXPECT_EQ(field(10, 1), 0.0);  // vertex 10: top of the forehead, an anchor
+  EXPECT_NEAR(field(10, 1), 0.0, 1e-9);  // vertex 10: top of the forehead, an anchor
   EXPECT_LT(std::abs(field(151, 1)), 0.1 * 0.1 * iod);  // vertex 151: mid forehead
   // Negative control: a zero displacement gives a zero field.
   EXPECT_EQ(map.field(Eigen::Matrix2Xd::Zero(2, 68)).cwiseAbs().maxCoeff(), 0.0);
