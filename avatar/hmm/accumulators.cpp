@@ -53,12 +53,17 @@ void accumulate(const Network& net, const NodeScores& scores, const ForwardBackw
     if (net.log_exit[j] != kLogZero && fb.log_alpha(count - 1, j) != kLogZero)
       add(net.exit_cell[j], std::exp(fb.log_alpha(count - 1, j) + net.log_exit[j] - fb.log_likelihood));
   }
+  // Expected traversals of each arc: sum_t alpha_t(i) a_ij b_j(o_t+1) beta_t+1(j) / P(O).
+  const LogMatrix b = node_log_densities(net, scores);
+  const double* alpha = fb.log_alpha.data();
+  const double* beta = fb.log_beta.data();
+  const double* density = b.data();
   for (const NetworkArc& arc : net.arcs) {
     double total = 0.0;
     for (int t = 0; t + 1 < count; ++t) {
-      const double a = fb.log_alpha(t, arc.from), b = fb.log_beta(t + 1, arc.to);
-      if (a == kLogZero || b == kLogZero) continue;
-      total += std::exp(a + arc.log_prob + scores.at(t + 1, arc.to) + b - fb.log_likelihood);
+      const double a = alpha[t * nodes + arc.from], after = beta[(t + 1) * nodes + arc.to];
+      if (a == kLogZero || after == kLogZero) continue;
+      total += std::exp(a + arc.log_prob + density[(t + 1) * nodes + arc.to] + after - fb.log_likelihood);
     }
     add(arc.cell, total);
     add(arc.entry_cell, total);

@@ -26,13 +26,13 @@ void check_utterances(const ModelSet& set, std::span<const Utterance> utterances
   }
 }
 
-void accumulate_one(const ModelSet& set, const GaussianTable& table, const Utterance& u, Accumulators& acc) {
+void accumulate_one(const ModelSet& set, const Utterance& u, Accumulators& acc) {
   const Network net = chain_network(set, u.models);
   if (u.observations.rows() < net.min_frames) {
     acc.skipped.push_back(u.id);
     return;
   }
-  const NodeScores scores = score_nodes(table, net, u.observations);
+  const NodeScores scores = score_nodes(set, net, u.observations);
   const ForwardBackward fb = forward_backward(net, scores);
   if (!fb.aligned()) {
     acc.skipped.push_back(u.id);
@@ -45,7 +45,6 @@ void accumulate_one(const ModelSet& set, const GaussianTable& table, const Utter
 
 Accumulators accumulate_utterances(const ModelSet& set, std::span<const Utterance> utterances, int threads) {
   check_utterances(set, utterances);
-  const GaussianTable table(set);
   const size_t chunks = std::max<size_t>(1, std::min(kChunks, utterances.size()));
   std::vector<Accumulators> partial(chunks, Accumulators(set));
   std::vector<std::exception_ptr> errors(chunks);
@@ -54,7 +53,7 @@ Accumulators accumulate_utterances(const ModelSet& set, std::span<const Utteranc
     for (size_t c = next++; c < chunks; c = next++) {
       const size_t begin = utterances.size() * c / chunks, end = utterances.size() * (c + 1) / chunks;
       try {
-        for (size_t k = begin; k < end; ++k) accumulate_one(set, table, utterances[k], partial[c]);
+        for (size_t k = begin; k < end; ++k) accumulate_one(set, utterances[k], partial[c]);
       } catch (...) {
         errors[c] = std::current_exception();
       }

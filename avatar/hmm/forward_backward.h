@@ -22,6 +22,9 @@ struct ForwardBackward {
 
 ForwardBackward forward_backward(const Network& net, const NodeScores& scores);
 
+// Per-node frame log densities gathered from the per-state columns: T x nodes.
+LogMatrix node_log_densities(const Network& net, const NodeScores& scores);
+
 // State occupation probability gamma_t(j) = alpha_t(j) beta_t(j) / P(O), T x nodes.
 LogMatrix occupation(const ForwardBackward& fb);
 

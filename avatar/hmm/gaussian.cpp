@@ -8,41 +8,16 @@
 
 namespace likeness::hmm {
 
-GaussianTable::GaussianTable(const ModelSet& set) {
-  const Eigen::Index count = static_cast<Eigen::Index>(set.states.size());
-  mean_.resize(set.dim, count);
-  inverse_variance_.resize(set.dim, count);
-  log_normaliser_.resize(count);
-  const double log_two_pi = std::log(2.0 * std::numbers::pi);
-  for (Eigen::Index s = 0; s < count; ++s) {
-    const State& state = set.states[s];
-    mean_.col(s) = state.mean;
-    inverse_variance_.col(s) = state.variance.cwiseInverse();
-    log_normaliser_[s] = -0.5 * (set.dim * log_two_pi + state.variance.array().log().sum());
-  }
+Eigen::VectorXd log_densities(const State& state, const Eigen::MatrixXd& frames) {
+  const double dim = static_cast<double>(state.mean.size());
+  const double log_normaliser = -0.5 * (dim * std::log(2.0 * std::numbers::pi) + state.variance.array().log().sum());
+  // Direct differences rather than the expanded quadratic form: no cancellation, and at
+  // T = 75, D = 27 the cost is small next to forward-backward's.
+  const Eigen::ArrayXXd centred = frames.rowwise() - state.mean.transpose();
+  return (log_normaliser - 0.5 * (centred.square().matrix() * state.variance.cwiseInverse()).array()).matrix();
 }
 
-double GaussianTable::log_density(int state, const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  const double mahalanobis =
-      ((x - mean_.col(state)).array().square() * inverse_variance_.col(state).array()).sum();
-  return log_normaliser_[state] - 0.5 * mahalanobis;
-}
-
-Eigen::MatrixXd GaussianTable::log_densities(const Eigen::MatrixXd& frames, std::span<const int> states) const {
-  Eigen::MatrixXd out(frames.rows(), static_cast<Eigen::Index>(states.size()));
-  for (Eigen::Index k = 0; k < out.cols(); ++k) {
-    const int s = states[k];
-    // Direct differences rather than the expanded quadratic form: no cancellation, and at
-    // T = 75, D = 27 the cost is small next to forward-backward's.
-    const Eigen::ArrayXXd centred = frames.rowwise() - mean_.col(s).transpose();
-    out.col(k) = (log_normaliser_[s] -
-                  0.5 * (centred.square().matrix() * inverse_variance_.col(s)).array())
-                     .matrix();
-  }
-  return out;
-}
-
-NodeScores score_nodes(const GaussianTable& table, const Network& net, const Eigen::MatrixXd& frames) {
+NodeScores score_nodes(const ModelSet& set, const Network& net, const Eigen::MatrixXd& frames) {
   NodeScores scores;
   std::unordered_map<int, int> column_of;
   scores.column.reserve(net.node_state.size());
@@ -51,7 +26,9 @@ NodeScores score_nodes(const GaussianTable& table, const Network& net, const Eig
     if (inserted) scores.states.push_back(s);
     scores.column.push_back(it->second);
   }
-  scores.log_density = table.log_densities(frames, scores.states);
+  scores.log_density.resize(frames.rows(), static_cast<Eigen::Index>(scores.states.size()));
+  for (size_t k = 0; k < scores.states.size(); ++k)
+    scores.log_density.col(static_cast<Eigen::Index>(k)) = log_densities(set.states[scores.states[k]], frames);
   return scores;
 }
 

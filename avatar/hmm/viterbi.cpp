@@ -40,7 +40,7 @@ std::optional<Alignment> viterbi_align(const ModelSet& set, const Network& net, 
   const int count = static_cast<int>(frames.rows());
   const int nodes = net.node_count();
   if (count == 0 || count < net.min_frames) return std::nullopt;
-  const NodeScores scores = score_nodes(GaussianTable(set), net, frames);
+  const NodeScores scores = score_nodes(set, net, frames);
 
   std::vector<double> score(nodes, kLogZero), previous(nodes, kLogZero);
   std::vector<int> back(static_cast<size_t>(count) * nodes, -1);

@@ -9,7 +9,8 @@ add_executable(avatar_hmm_tests
   triphones_test.cpp
   clustering_test.cpp
   backoff_test.cpp
-  model_file_test.cpp)
+  model_file_test.cpp
+  pipeline_test.cpp)
 target_include_directories(avatar_hmm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(avatar_hmm_tests PRIVATE avatar_hmm GTest::gtest_main likeness_warnings)
 target_compile_definitions(avatar_hmm_tests PRIVATE ${LIKENESS_TEST_DEFINES})

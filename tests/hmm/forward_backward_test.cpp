@@ -69,7 +69,7 @@ TEST(ForwardBackward, MatchesEnumerationOfAllPaths) {
   Eigen::MatrixXd frames = Eigen::MatrixXd::Zero(10, 3);
   for (int t = 0; t < 10; ++t) frames.row(t) = sample.utterance.observations.row(std::min<Eigen::Index>(t, sample.utterance.observations.rows() - 1));
   const Network net = chain_network(set, models);
-  const NodeScores scores = score_nodes(GaussianTable(set), net, frames);
+  const NodeScores scores = score_nodes(set, net, frames);
   const ForwardBackward fb = forward_backward(net, scores);
   const BruteForce truth = enumerate(net, scores);
   ASSERT_TRUE(fb.aligned());
@@ -110,14 +110,14 @@ TEST(ForwardBackward, StableOnLongUtterancesOfManyModels) {
   for (Eigen::Index t = 0; t < 100; ++t)
     for (int d = 0; d < 27; ++d) frames(t, d) = 3.0 * normal(rng);  // unrelated to the models
   const Network net = chain_network(set, models);
-  const ForwardBackward fb = forward_backward(net, score_nodes(GaussianTable(set), net, frames));
+  const ForwardBackward fb = forward_backward(net, score_nodes(set, net, frames));
   ASSERT_TRUE(fb.aligned());
   EXPECT_TRUE(std::isfinite(fb.log_likelihood));
   EXPECT_LT(fb.log_likelihood, -1e4) << "the data fits badly, as planted";
   EXPECT_NEAR(fb.backward_log_likelihood, fb.log_likelihood, 1e-9 * std::abs(fb.log_likelihood));
   const LogMatrix gamma = occupation(fb);
   for (Eigen::Index t = 0; t < gamma.rows(); ++t) ASSERT_NEAR(gamma.row(t).sum(), 1.0, 1e-8) << "frame " << t;
-  EXPECT_FALSE(forward_backward(net, score_nodes(GaussianTable(set), net, frames.topRows(59))).aligned())
+  EXPECT_FALSE(forward_backward(net, score_nodes(set, net, frames.topRows(59))).aligned())
       << "30 two-state models need 60 frames";
 }
 
