@@ -1,6 +1,7 @@
 #include "avatar/train/pipeline.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "avatar/capture/dataset_tracker.h"
@@ -11,6 +12,9 @@
 #include "avatar/motion/basis_file.h"
 #include "avatar/train/model_files.h"
 #include "avatar/train/motion_stage.h"
+#include "avatar/train/hmm_stage.h"
+#include "avatar/hmm/model_file.h"
+#include "avatar/speech/lexicon.h"
 
 namespace likeness::train {
 namespace {
@@ -109,6 +113,37 @@ TrainReport run_training(const TrainOptions& options) {
                     motion.clips.size(), motion.frames_used, 100.0 * motion.landmarks.explained(3),
                     100.0 * motion.landmarks.explained(options.modes));
       options.log(line);
+    }
+  }
+  // Stage hmm.
+  if (wants(options, "hmm")) {
+    const fs::path alphas_path = work / "alphas.txt";
+    const fs::path mono_path = options.model_dir / "hmm_monophone.txt";
+    const fs::path tied_path = options.model_dir / "hmm_tied.txt";
+    if (fresh({mono_path, tied_path}, {alphas_path})) {
+      options.log("hmm: outputs are up to date, skipped");
+      report.skipped_stages.push_back("hmm");
+    } else {
+      if (!fs::exists(alphas_path)) throw Error("hmm stage needs the motion stage's " + alphas_path.string());
+      std::map<std::string, const capture::CorpusClip*> by_id;
+      for (const auto& c : corpus.clips) by_id[c.id] = &c;
+      std::vector<HmmClip> clips;
+      std::set<std::string> vocabulary;
+      for (auto& a : load_alphas(alphas_path)) {
+        const auto it = by_id.find(a.id);
+        if (it == by_id.end()) continue;  // a clip of an earlier, larger run
+        for (const auto& w : capture::spoken_words(it->second->words)) vocabulary.insert(w);
+        clips.push_back({a.id, std::move(a.alphas), it->second->words});
+      }
+      const speech::Lexicon lexicon =
+          speech::Lexicon::load(speech::Lexicon::default_path(), {vocabulary.begin(), vocabulary.end()});
+      HmmStageOptions hmm_options;
+      hmm_options.threads = options.threads ? int(options.threads) : 2;
+      const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
+      hmm::save_model_set(hmm.monophones, mono_path);
+      hmm::save_model_set(hmm.tied, tied_path);
+      report.dev_monophone_ll = hmm.dev_monophone_ll;
+      report.dev_tied_ll = hmm.dev_tied_ll;
     }
   }
   return report;

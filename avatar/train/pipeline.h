@@ -4,6 +4,7 @@
 //   track   dlib landmarks for every clip, cached in WORK/tracks/<id>.track
 //   motion  MODEL/motion_basis.txt (modes + blink on the prototype), MODEL/landmarks.txt,
 //           WORK/alphas.txt (alpha_t of every clip)
+//   hmm     MODEL/hmm_monophone.txt, MODEL/hmm_tied.txt (hmm_stage.h)
 // The hmm and report stages follow the same pattern (see docs/training.md for their state).
 #include <cstddef>
 #include <filesystem>
@@ -20,7 +21,7 @@ struct TrainOptions {
   int limit = 0;                    // first N clips (sorted by id); 0 = all
   int modes = 9;                    // N, the paper's choice
   unsigned threads = 0;             // 0 = all cores
-  std::vector<std::string> stages{"track", "motion"};
+  std::vector<std::string> stages{"track", "motion", "hmm"};
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };
@@ -31,6 +32,7 @@ struct TrainReport {
   size_t frames_used = 0;
   std::vector<double> explained;  // cumulative variance explained by 1..N modes
   std::vector<std::string> skipped_stages;
+  double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame, when the hmm stage ran
 };
 
 // Throws likeness::Error for problems that stop the run (no data folder, no usable clip);
