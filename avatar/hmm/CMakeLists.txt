@@ -16,6 +16,7 @@ add_library(avatar_hmm
   clustering.cpp
   tree_lookup.cpp
   durations.cpp
+  topology.cpp
   model_file_write.cpp
   model_file_read.cpp)
 target_link_libraries(avatar_hmm PUBLIC avatar_common Eigen3::Eigen Threads::Threads PRIVATE likeness_warnings)

@@ -8,7 +8,8 @@
 //   L(S) = -1/2 occ(S) (D (1 + log 2 pi) + sum_d log var_d(S)),   gain = L(yes) + L(no) - L(S)
 //
 // with var(S) the occupancy-weighted pooled variance about the pooled mean (floored as in
-// training). Growth stops at a node when the best gain is below `min_gain`, or when every split
+// training). Each state's second moment is rebuilt as occ (var + mean^2) from its stored, floored
+// variance: exact unless the floor was binding, and then conservative. Growth stops at a node when the best gain is below `min_gain`, or when every split
 // would leave a child below `min_occupancy` frames. Each leaf becomes one tied state.
 //
 // Unlike HTK there is no final merge of leaves across different parents: a tree's leaves are

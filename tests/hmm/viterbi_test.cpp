@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "avatar/common/error.h"
+#include "avatar/hmm/topology.h"
 #include "avatar/hmm/viterbi.h"
 #include "tests/hmm/planted_hmm.h"
 
@@ -66,6 +67,31 @@ TEST(ForceAlign, TooShortGivesNoAlignmentAndWrongDimensionThrows) {
   EXPECT_THROW(force_align(set, Eigen::MatrixXd::Zero(8, 2), models), Error);
   const std::vector<std::string> unknown = {"SIL", "Q"};
   EXPECT_THROW(force_align(set, Eigen::MatrixXd::Zero(8, 3), unknown), Error);
+}
+
+TEST(ForceAlign, TopologyIsPerModel) {
+  // A 3-state model that may skip its middle state aligns 2 frames; the paper's 2-state phones
+  // need 2 and SIL 3 (make_monophone_set).
+  ModelSet set = testing::planted_three_models();
+  Eigen::MatrixXd skip = left_to_right_transitions(3, 0.5);
+  skip(1, 2) = 0.3, skip(1, 3) = 0.2;
+  add_model(set, "S", skip);
+  const std::vector<int> planted = {set.hmm("S").states[0], set.hmm("S").states[2]};
+  for (const int s : planted) set.states[s].mean = Eigen::Vector3d(5.0 * s, 0, 0);
+  const std::vector<std::string> models = {"S"};
+  const std::optional<Alignment> a = force_align(set, frames_for(set, planted, 1), models);
+  ASSERT_TRUE(a);
+  ASSERT_EQ(a->models[0].states.size(), 2u);
+  EXPECT_EQ(a->models[0].states[0].position, 0);
+  EXPECT_EQ(a->models[0].states[1].position, 2) << "the middle state is skipped";
+  EXPECT_EQ(min_frames(skip), 2);
+
+  const std::vector<std::string> names = {"SIL", "AA1", "B"};
+  const ModelSet paper = make_monophone_set(27, names);
+  EXPECT_EQ(paper.hmm("SIL").states.size(), 3u);
+  EXPECT_EQ(paper.hmm("AA1").states.size(), 2u);
+  EXPECT_EQ(min_frames(paper.transitions[paper.hmm("B").transition]), 2);
+  EXPECT_EQ(paper.transitions[paper.hmm("B").transition](1, 1), 0.6);
 }
 
 // Leading SIL, words A and B each "as is" or "followed by SIL", trailing SIL: the paper's
