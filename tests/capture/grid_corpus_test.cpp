@@ -1,0 +1,181 @@
+// GRID align files and ids: planted good and bad files, every code of the id, a planted corpus
+// folder with one problem of each kind.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "avatar/capture/grid_corpus.h"
+#include "avatar/common/atomic_file.h"
+#include "avatar/common/error.h"
+
+namespace likeness::capture {
+namespace {
+
+namespace fs = std::filesystem;
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack)
+
+std::string parse_error(const std::string& text) {
+  try {
+    parse_align(text, "planted.align");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "parsed without error:\n" << text;
+  return {};
+}
+
+TEST(ParseAlign, ReadsWordsAndSilences) {
+  const std::string text =
+      "0 23750 sil\n23750 29500 bin\n\n29500 34000 blue\r\n34000 35000 sp\n"
+      "35000 35500 at\n35500 41000 f\n41000 47250 two\n47250 53000 now\n53000 74500 sil";
+  const std::vector<AlignedWord> words = parse_align(text, "good.align");
+  ASSERT_EQ(words.size(), 9u);
+  EXPECT_EQ(words[1].word, "bin");
+  EXPECT_EQ(words[1].start, 23750);
+  EXPECT_EQ(words[1].end, 29500);
+  EXPECT_EQ(words[2].word, "blue") << "a CRLF line ending is accepted";
+  EXPECT_TRUE(words[0].is_silence());
+  EXPECT_TRUE(words[3].is_silence()) << "sp is a short pause";
+  EXPECT_FALSE(words[1].is_silence());
+  EXPECT_DOUBLE_EQ(words[1].start_seconds(), 0.95);
+  EXPECT_EQ(spoken_words(words), (std::vector<std::string>{"bin", "blue", "at", "f", "two", "now"}));
+}
+
+TEST(ParseAlign, GapsBetweenWordsAreAllowed) {
+  EXPECT_EQ(parse_align("0 100 sil\n200 300 bin\n", "gap").size(), 2u);
+}
+
+TEST(ParseAlign, BadLinesNameTheFileLineAndCause) {
+  const std::string good = "0 23750 sil\n";
+  std::string m = parse_error(good + "23750 29500\n");
+  EXPECT_CONTAINS(m, "planted.align:2:");
+  EXPECT_CONTAINS(m, "expected 'start end word', found 2 fields");
+  EXPECT_CONTAINS(parse_error(good + "23750 29500 bin extra\n"), "found 4 fields");
+  m = parse_error(good + "23750 2950x bin\n");
+  EXPECT_CONTAINS(m, "planted.align:2:");
+  EXPECT_CONTAINS(m, "end time '2950x' is not a non-negative integer");
+  EXPECT_CONTAINS(parse_error("-5 100 sil\n"), "start time '-5'");
+  EXPECT_CONTAINS(parse_error("1.5 100 sil\n"), "start time '1.5'");
+  EXPECT_CONTAINS(parse_error("0 99999999999 sil\n"), "end time '99999999999'");
+  EXPECT_CONTAINS(parse_error(good + "23750 29500 Bin\n"), "word 'Bin' is not lower-case letters");
+  m = parse_error(good + "29500 29500 bin\n");
+  EXPECT_CONTAINS(m, "planted.align:2:");
+  EXPECT_CONTAINS(m, "end 29500 is not after start 29500");
+  EXPECT_CONTAINS(parse_error(good + "30000 29500 bin\n"), "is not after start");
+}
+
+TEST(ParseAlign, NonMonotonicTimesAreErrors) {
+  const std::string m = parse_error("0 23750 sil\n23750 29500 bin\n29000 34000 blue\n");
+  EXPECT_CONTAINS(m, "planted.align:3:");
+  EXPECT_CONTAINS(m, "not monotonic");
+  EXPECT_CONTAINS(m, "'blue' starts at 29000, before 'bin' ends at 29500");
+}
+
+TEST(ParseAlign, EmptyFileIsAnError) {
+  EXPECT_CONTAINS(parse_error(""), "planted.align: no words");
+  EXPECT_CONTAINS(parse_error("\n  \n"), "no words");
+}
+
+TEST(DecodeSentence, TheDocumentedExample) {
+  EXPECT_EQ(decode_sentence_text("bbaf2n"), "bin blue at f two now");
+}
+
+TEST(DecodeSentence, EveryCode) {
+  EXPECT_EQ(decode_sentence_text("lgbz1a"), "lay green by z one again");
+  EXPECT_EQ(decode_sentence_text("prix9p"), "place red in x nine please");
+  EXPECT_EQ(decode_sentence_text("swwa5s"), "set white with a five soon");
+  EXPECT_EQ(decode_sentence_text("bbaz3n"), "bin blue at z three now");
+  const char* digits[] = {"zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
+  const std::string digit_codes = "z123456789";
+  for (size_t i = 0; i < digit_codes.size(); ++i) {
+    const std::string id = std::string("bba") + "f" + digit_codes[i] + "n";
+    EXPECT_EQ(decode_sentence(id)[4], digits[i]) << id;
+  }
+  for (char letter = 'a'; letter <= 'z'; ++letter) {
+    if (letter == 'w') continue;
+    EXPECT_EQ(decode_sentence(std::string("bba") + letter + "2n")[3], std::string(1, letter));
+  }
+}
+
+TEST(DecodeSentence, BadIdsSayWhichPosition) {
+  auto error_of = [](const std::string& id) -> std::string {
+    try {
+      decode_sentence(id);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << id << " decoded";
+    return {};
+  };
+  EXPECT_CONTAINS(error_of("bbaf2"), "expected 6 characters, found 5");
+  EXPECT_CONTAINS(error_of("xbaf2n"), "'x' at position 1 is not a command (b/l/p/s) code");
+  EXPECT_CONTAINS(error_of("bxaf2n"), "position 2 is not a colour");
+  EXPECT_CONTAINS(error_of("bbxf2n"), "position 3 is not a preposition");
+  EXPECT_CONTAINS(error_of("bbaw2n"), "position 4 is not a letter (a..z without w)");
+  EXPECT_CONTAINS(error_of("bbaf0n"), "position 5 is not a digit");
+  EXPECT_CONTAINS(error_of("bbaf2x"), "position 6 is not an adverb");
+}
+
+TEST(CheckAlignment, MatchesAndMismatches) {
+  const auto words = parse_align("0 10 sil\n10 20 bin\n20 30 blue\n30 40 at\n40 50 f\n50 60 sp\n"
+                                 "60 70 two\n70 80 now\n80 90 sil\n", "a");
+  EXPECT_NO_THROW(check_alignment_matches_id("bbaf2n", words));
+  try {
+    check_alignment_matches_id("bbaf3n", words);
+    ADD_FAILURE() << "mismatch not found";
+  } catch (const Error& e) {
+    EXPECT_CONTAINS(e.what(), "'bin blue at f two now' differ from the sentence its id codes, "
+                              "'bin blue at f three now'");
+  }
+}
+
+TEST(AlignUnits, OneThousandUnitsPerFrameAt25Fps) {
+  EXPECT_EQ(align_units_to_frame(0, 25.0), 0);
+  EXPECT_EQ(align_units_to_frame(999, 25.0), 0);
+  EXPECT_EQ(align_units_to_frame(1000, 25.0), 1);
+  EXPECT_EQ(align_units_to_frame(23750, 25.0), 23);
+  EXPECT_EQ(align_units_to_frame(74500, 25.0), 74);
+  EXPECT_EQ(align_units_to_frame(25000, 30.0), 30);
+}
+
+TEST(ReadCorpus, GoodClipsAndOneErrorPerBadFile) {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "capture" / "planted_corpus";
+  fs::remove_all(dir);
+  auto put = [&](const std::string& relative, const std::string& text) {
+    write_file_atomically(dir / relative, [&](std::ostream& out) { out << text; });
+  };
+  const std::string bbaf2n = "0 10 sil\n10 20 bin\n20 30 blue\n30 40 at\n40 50 f\n50 60 two\n"
+                             "60 70 now\n70 80 sil\n";
+  put("video/bbaf2n.mp4", "");
+  put("align/bbaf2n.align", bbaf2n);
+  put("video/bbaf3n.mp4", "");  // align words say "two", the id "three"
+  put("align/bbaf3n.align", bbaf2n);
+  put("video/lgbz1a.mp4", "");  // bad line
+  put("align/lgbz1a.align", "0 10 sil\n10 x lay\n");
+  put("video/only_video.mp4", "");
+  put("align/pbbc6p.align", bbaf2n);  // no video
+  put("video/notes.txt", "ignored: not a .mp4");
+
+  const Corpus corpus = read_corpus(dir);
+  ASSERT_EQ(corpus.clips.size(), 1u);
+  EXPECT_EQ(corpus.clips[0].id, "bbaf2n");
+  EXPECT_EQ(corpus.clips[0].video, dir / "video" / "bbaf2n.mp4");
+  EXPECT_EQ(corpus.clips[0].words.size(), 8u);
+  ASSERT_EQ(corpus.errors.size(), 4u);
+  std::string all;
+  for (const CorpusFileError& e : corpus.errors) all += e.path.string() + ": " + e.reason + "\n";
+  EXPECT_CONTAINS(all, "bbaf3n.align: clip 'bbaf3n': align words");
+  EXPECT_CONTAINS(all, "lgbz1a.align:2: end time 'x'");
+  EXPECT_CONTAINS(all, "only_video.mp4: no align file");
+  EXPECT_CONTAINS(all, "pbbc6p.align: no video file");
+}
+
+TEST(ReadCorpus, MissingFolderThrows) {
+  EXPECT_THROW(read_corpus(fs::path(LIKENESS_TEST_OUTPUT_DIR) / "capture" / "no_such_corpus"), Error);
+}
+
+}  // namespace
+}  // namespace likeness::capture
