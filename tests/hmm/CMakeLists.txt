@@ -14,4 +14,4 @@ add_executable(avatar_hmm_tests
 target_include_directories(avatar_hmm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(avatar_hmm_tests PRIVATE avatar_hmm GTest::gtest_main likeness_warnings)
 target_compile_definitions(avatar_hmm_tests PRIVATE ${LIKENESS_TEST_DEFINES})
-gtest_discover_tests(avatar_hmm_tests PROPERTIES LABELS "unit;cpu")
+likeness_discover_tests(avatar_hmm_tests LABELS unit cpu)
