@@ -47,7 +47,7 @@ struct FaceFrameInput {
 class FaceRenderer {
  public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D16_UNORM;
 
   // Throws std::invalid_argument for inconsistent mesh data (index out of range, uv count).
   FaceRenderer(Context& context, const MotionModelData& model, const FaceMeshData& mesh,

@@ -89,7 +89,7 @@ void face_frames(benchmark::State& state, bool read_back) {
 void BM_FaceFrame1080p(benchmark::State& state) { face_frames(state, false); }
 void BM_FaceFrame1080pReadback(benchmark::State& state) { face_frames(state, true); }
 // Argument: MSAA samples.
-BENCHMARK(BM_FaceFrame1080p)->ArgName("msaa")->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FaceFrame1080p)->ArgName("msaa")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FaceFrame1080pReadback)->ArgName("msaa")->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
