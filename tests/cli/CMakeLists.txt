@@ -36,3 +36,8 @@ add_test(NAME cli.help COMMAND sh -c "${likeness} --help && ${likeness} info --h
 add_test(NAME cli.info COMMAND ${likeness} info)
 set_tests_properties(cli.info PROPERTIES PASS_REGULAR_EXPRESSION "device: +llvmpipe.*vulkan api: +1\\.3")
 set_tests_properties(cli.keeps_existing_output cli.help cli.info PROPERTIES LABELS "cli")
+
+add_test(NAME cli.train_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_end_to_end.sh ${likeness} ${PROJECT_SOURCE_DIR}/../shared/data/grid-s1
+          ${out}/train)
+set_tests_properties(cli.train_end_to_end PROPERTIES LABELS "cli;data" TIMEOUT 600)

@@ -2,3 +2,8 @@ add_executable(train_tests motion_stage_test.cpp)
 target_compile_definitions(train_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 target_link_libraries(train_tests PRIVATE avatar_train GTest::gtest_main likeness_warnings)
 likeness_discover_tests(train_tests LABELS unit cpu)
+
+add_executable(committed_models_tests committed_models_test.cpp)
+target_compile_definitions(committed_models_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+target_link_libraries(committed_models_tests PRIVATE avatar_train GTest::gtest_main likeness_warnings)
+likeness_discover_tests(committed_models_tests LABELS unit cpu)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# train_end_to_end.sh LIKENESS DATA WORK: `likeness train` on real GRID clips (first 12), then a
+# rerun that must skip every finished stage, then bad inputs that must be named and counted.
+set -u
+likeness=$1; data=$2; work=$3
+fail() { echo "FAIL: $*"; exit 1; }
+[ -d "$data/video" ] || fail "GRID data not found at $data (../shared/data/grid-s1)"
+rm -rf "$work"; mkdir -p "$work"
+
+"$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 >"$work/out1" 2>"$work/err1" \
+  || fail "first run failed: $(tail -5 "$work/err1")"
+grep -q "trained: 12 clips listed" "$work/out1" || fail "unexpected summary: $(cat "$work/out1")"
+for f in motion_basis.txt landmarks.txt hmm_monophone.txt hmm_tied.txt; do
+  [ -s "$work/model/$f" ] || fail "missing $f"
+done
+ls "$work/model" | grep -q '\.tmp$' && fail "temporary file left in the model folder"
+
+"$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 >"$work/out2" 2>"$work/err2" \
+  || fail "second run failed"
+grep -q "12 clips: 12 tracked (12 of all from the cache)" "$work/err2" || fail "tracks were not reused: $(grep clips "$work/err2")"
+grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
+grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
+
+# Bad inputs: a text file posing as a video, an align file with a bad line, an unpaired video.
+bad=$work/bad; mkdir -p "$bad/video" "$bad/align"
+for id in bbaf2n bbaf3s bbaf4p bbaf5a; do
+  ln -s "$(readlink -f "$data/video/$id.mp4")" "$bad/video/$id.mp4"; cp "$data/align/$id.align" "$bad/align/"
+done
+rm "$bad/video/bbaf5a.mp4"; echo "not a video" > "$bad/video/bbaf5a.mp4"
+printf '0 100 sil\nthis is not a line\n' > "$bad/align/bbaf4p.align"
+ln -s "$(readlink -f "$data/video/bbal6n.mp4")" "$bad/video/bbal6n.mp4"
+"$likeness" train --data "$bad" --out "$work/badmodel" --work "$work/badwork" --stages track,motion \
+  >"$work/out3" 2>"$work/err3" || fail "a run with some bad files must go on: $(tail -3 "$work/err3")"
+grep -q "bbaf4p.align.*:2:" "$work/err3" || fail "bad align line not named: $(cat "$work/err3")"
+grep -q "bbal6n" "$work/err3" || fail "unpaired video not named"
+grep -q "1 failed" "$work/err3" || fail "the fake video is not counted as failed: $(grep failed "$work/err3")"
+
+# An empty data folder is a clear error (exit status 1).
+mkdir -p "$work/empty/video" "$work/empty/align"
+"$likeness" train --data "$work/empty" --out "$work/emptymodel" 2>"$work/err4"; status=$?
+[ $status -eq 1 ] || fail "empty data folder: exit status $status"
+grep -q "no usable clips" "$work/err4" || fail "empty data folder: $(cat "$work/err4")"
+echo ok

@@ -1,0 +1,54 @@
+// The committed GRID s1 models load, have the paper's shape, and answer for every English phone.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "avatar/hmm/model_file.h"
+#include "avatar/hmm/tree_lookup.h"
+#include "avatar/motion/basis_file.h"
+#include "avatar/speech/phone_set.h"
+#include "avatar/train/model_files.h"
+
+namespace likeness::train {
+namespace {
+
+const std::filesystem::path kModels = std::filesystem::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1";
+
+TEST(CommittedModels, MotionModelHasNineModesAndABlink) {
+  const motion::Basis basis = motion::load_basis(kModels / "motion_basis.txt");
+  EXPECT_EQ(basis.vertex_count, 468u);
+  EXPECT_EQ(basis.mode_count, 9u);
+  EXPECT_EQ(basis.blend_shape_count, 1u);
+  EXPECT_EQ(basis.names.back(), "blink");
+  const LandmarkModel landmarks = load_landmark_model(kModels / "landmarks.txt");
+  EXPECT_GT(landmarks.explained(9), 0.93);  // data.md measured 93.5% for all 68 points
+  EXPECT_LT(landmarks.explained(3), landmarks.explained(9));
+}
+
+TEST(CommittedModels, TiedSetAnswersForEveryPhoneInAnyContext) {
+  const hmm::ModelSet tied = hmm::load_model_set(kModels / "hmm_tied.txt", 27);
+  EXPECT_FALSE(tied.trees.empty());
+  const hmm::ModelSet mono = hmm::load_model_set(kModels / "hmm_monophone.txt", 27);
+  // GRID never says these; they must still get states (phonetic-class backoff through the trees).
+  for (const char* unseen : {"ER1", "ER0", "HH", "NG", "OY", "SH", "UH", "ZH"})
+    EXPECT_EQ(mono.hmms.count(unseen), 0u) << unseen << " was expected to be absent from GRID";
+  const char* contexts[] = {"SIL", "B", "AA1", "S", "IY0", "ZH"};
+  for (const auto& unit : speech::all_units())
+    for (const char* left : contexts)
+      for (const char* right : contexts) {
+        const std::string name = unit == "SIL" ? unit : std::string(left) + "-" + unit + "+" + right;
+        const hmm::ResolvedModel r = hmm::resolve_model(tied, name);
+        ASSERT_EQ(r.states.size(), unit == "SIL" ? 3u : 2u) << name;
+        for (int s : r.states) ASSERT_TRUE(s >= 0 && size_t(s) < tied.states.size()) << name;
+      }
+}
+
+// Negative control: a name that is not an English phone is an error, not a silent default.
+TEST(CommittedModels, NonPhonesAreRefused) {
+  const hmm::ModelSet tied = hmm::load_model_set(kModels / "hmm_tied.txt", 27);
+  EXPECT_THROW(hmm::resolve_model(tied, "QQ"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace likeness::train
