@@ -106,41 +106,20 @@ void FaceRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) {
 
 void FaceRenderer::create_pipeline() {
   const VkDevice device = context_.device();
-  VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 1;
-  set_info.pBindings = &binding;
-  VkDescriptorSetLayout set_layout;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout));
-  set_layout_ = UniqueDescriptorSetLayout(device, set_layout);
-  context_.set_name(set_layout, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, "face_set_layout");
-
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &size;
-  VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool));
-  pool_ = UniqueDescriptorPool(device, pool);
-  context_.set_name(pool, VK_OBJECT_TYPE_DESCRIPTOR_POOL, "face_descriptor_pool");
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &set_layout;
-  VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
-  context_.set_name(set_, VK_OBJECT_TYPE_DESCRIPTOR_SET, "face_descriptors");
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  descriptors_ = make_single_descriptor_set(context_, {&binding, 1}, "face");
+  const VkDescriptorSet set = descriptors_.set;
   VkDescriptorImageInfo image_info{sampler_, albedo_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set_;
+  write.dstSet = set;
   write.dstBinding = 0;
   write.descriptorCount = 1;
   write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   write.pImageInfo = &image_info;
   vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 
-  layout_ = make_pipeline_layout(context_, set_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(gpu::FaceParams),
+  layout_ = make_pipeline_layout(context_, descriptors_.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(gpu::FaceParams),
                                  "face_pipeline_layout");
   const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_face_vert, "face_vert");
   const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
@@ -292,7 +271,7 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &descriptors_.set, 0, nullptr);
   gpu::FaceParams params{input.clip_from_model, input.light};
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
   const std::array<VkBuffer, 2> buffers{motion_.deformed_positions(), uvs_.get()};

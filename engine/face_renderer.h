@@ -11,6 +11,7 @@
 
 #include "engine/face_bounds.h"
 #include "engine/handles.h"
+#include "engine/pipeline.h"
 #include "engine/motion_model_data.h"
 #include "engine/motion_pass.h"
 #include "engine/resources.h"
@@ -82,9 +83,7 @@ class FaceRenderer {
   Image albedo_;
   UniqueSampler sampler_;
   Image color_msaa_, depth_, resolved_;
-  UniqueDescriptorSetLayout set_layout_;
-  UniqueDescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  SingleDescriptorSet descriptors_;
   UniquePipelineLayout layout_;
   UniquePipeline pipeline_;
 };

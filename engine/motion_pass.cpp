@@ -32,30 +32,8 @@ MotionPass::MotionPass(Context& context, Uploader& uploader, const MotionModelDa
   std::array<VkDescriptorSetLayoutBinding, 3> bindings{};
   for (uint32_t i = 0; i < bindings.size(); ++i)
     bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = static_cast<uint32_t>(bindings.size());
-  set_info.pBindings = bindings.data();
-  VkDescriptorSetLayout set_layout;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout));
-  set_layout_ = UniqueDescriptorSetLayout(device, set_layout);
-  context.set_name(set_layout, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, "motion_set_layout");
-
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &pool_size;
-  VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool));
-  pool_ = UniqueDescriptorPool(device, pool);
-  context.set_name(pool, VK_OBJECT_TYPE_DESCRIPTOR_POOL, "motion_descriptor_pool");
-
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &set_layout;
-  VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
-  context.set_name(set_, VK_OBJECT_TYPE_DESCRIPTOR_SET, "motion_descriptors");
+  descriptors_ = make_single_descriptor_set(context, bindings, "motion");
+  const VkDescriptorSet set = descriptors_.set;
 
   const std::array<VkDescriptorBufferInfo, 3> infos{{{base_, 0, VK_WHOLE_SIZE},
                                                       {fields_, 0, VK_WHOLE_SIZE},
@@ -63,7 +41,7 @@ MotionPass::MotionPass(Context& context, Uploader& uploader, const MotionModelDa
   std::array<VkWriteDescriptorSet, 3> writes{};
   for (uint32_t i = 0; i < writes.size(); ++i) {
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set_;
+    writes[i].dstSet = set;
     writes[i].dstBinding = i;
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -71,7 +49,7 @@ MotionPass::MotionPass(Context& context, Uploader& uploader, const MotionModelDa
   }
   vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 
-  layout_ = make_pipeline_layout(context, set_layout, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(gpu::MotionParams),
+  layout_ = make_pipeline_layout(context, descriptors_.layout, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(gpu::MotionParams),
                                  "motion_pipeline_layout");
   const UniqueShaderModule shader = make_shader_module(context, likeness_spirv_motion_model_comp, "motion_model_comp");
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -99,7 +77,7 @@ void MotionPass::record(VkCommandBuffer cmd, std::span<const float> mode_weights
   buffer_barrier(cmd, deformed_, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &descriptors_.set, 0, nullptr);
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
   vkCmdDispatch(cmd, (vertex_count_ + LIKENESS_MOTION_WORKGROUP_SIZE - 1) / LIKENESS_MOTION_WORKGROUP_SIZE, 1, 1);
   buffer_barrier(cmd, deformed_, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

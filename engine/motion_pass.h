@@ -5,6 +5,7 @@
 #include <span>
 
 #include "engine/handles.h"
+#include "engine/pipeline.h"
 #include "engine/motion_model_data.h"
 #include "engine/resources.h"
 
@@ -29,9 +30,7 @@ class MotionPass {
  private:
   uint32_t vertex_count_, mode_count_, blend_count_;
   Buffer base_, fields_, deformed_;
-  UniqueDescriptorSetLayout set_layout_;
-  UniqueDescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  SingleDescriptorSet descriptors_;
   UniquePipelineLayout layout_;
   UniquePipeline pipeline_;
 };

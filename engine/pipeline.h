@@ -13,6 +13,15 @@ class Context;
 
 UniqueShaderModule make_shader_module(Context& context, std::span<const uint32_t> spirv, const std::string& name);
 
+// One descriptor set with its own layout and pool, for passes whose bindings never change.
+struct SingleDescriptorSet {
+  UniqueDescriptorSetLayout layout;
+  UniqueDescriptorPool pool;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+};
+SingleDescriptorSet make_single_descriptor_set(Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
+                                               const std::string& name);
+
 UniquePipelineLayout make_pipeline_layout(Context& context, VkDescriptorSetLayout set_layout,
                                           VkShaderStageFlags push_stages, uint32_t push_size,
                                           const std::string& name);

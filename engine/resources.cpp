@@ -65,25 +65,26 @@ void Buffer::release() {
   allocation_ = {};
 }
 
+// The mapped range of this allocation, from its offset rounded down to nonCoherentAtomSize (as
+// the spec requires) to the end of the block.
+static VkMappedMemoryRange mapped_range(const Context& context, const Allocation& allocation) {
+  const VkDeviceSize atom = context.limits().nonCoherentAtomSize;
+  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+  range.memory = allocation.memory;
+  range.offset = allocation.offset / atom * atom;
+  range.size = VK_WHOLE_SIZE;
+  return range;
+}
+
 void Buffer::invalidate_for_read() const {
   if (coherent_ || !allocation_.mapped) return;
-  // Non-coherent memory is invalidated for the whole block range this allocation covers, rounded
-  // to nonCoherentAtomSize as the spec requires.
-  const VkDeviceSize atom = context_->limits().nonCoherentAtomSize;
-  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-  range.memory = allocation_.memory;
-  range.offset = allocation_.offset / atom * atom;
-  range.size = VK_WHOLE_SIZE;
+  const VkMappedMemoryRange range = mapped_range(*context_, allocation_);
   VK_CHECK(vkInvalidateMappedMemoryRanges(context_->device(), 1, &range));
 }
 
 void Buffer::flush_after_write() const {
   if (coherent_ || !allocation_.mapped) return;
-  const VkDeviceSize atom = context_->limits().nonCoherentAtomSize;
-  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-  range.memory = allocation_.memory;
-  range.offset = allocation_.offset / atom * atom;
-  range.size = VK_WHOLE_SIZE;
+  const VkMappedMemoryRange range = mapped_range(*context_, allocation_);
   VK_CHECK(vkFlushMappedMemoryRanges(context_->device(), 1, &range));
 }
 
