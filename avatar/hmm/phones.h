@@ -23,7 +23,7 @@ bool has_stress_variants(std::string_view base);
 std::string base_phone(std::string_view phone);
 
 // Every model name the paper's inventory uses: consonants, AW OY UH, X0 and X1 of the twelve,
-// and SIL (67 names).
+// and SIL (52 names).
 std::vector<std::string> model_phones();
 
 // One step of the phonetic-class backoff for a centre phone that has no trained model (GRID never
