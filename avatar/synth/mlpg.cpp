@@ -1,0 +1,99 @@
+#include "avatar/synth/mlpg.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "avatar/synth/band_cholesky.h"
+
+namespace likeness::synth {
+namespace {
+
+void merge(WindowRow& row) {
+  std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  WindowRow out;
+  for (const auto& [frame, coefficient] : row) {
+    if (!out.empty() && out.back().first == frame)
+      out.back().second += coefficient;
+    else
+      out.emplace_back(frame, coefficient);
+  }
+  row = std::move(out);
+}
+
+double dot(const WindowRow& row, const Eigen::VectorXd& c) {
+  double s = 0.0;
+  for (const auto& [frame, coefficient] : row) s += coefficient * c[frame];
+  return s;
+}
+
+}  // namespace
+
+std::vector<WindowRow> delta_window(Eigen::Index frames, int window) {
+  assert(window >= 1 && frames >= 0);
+  double denominator = 0.0;
+  for (int k = 1; k <= window; ++k) denominator += 2.0 * k * k;
+  const auto clamp = [&](Eigen::Index t) { return std::clamp<Eigen::Index>(t, 0, frames - 1); };
+  std::vector<WindowRow> rows(static_cast<size_t>(frames));
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    WindowRow& row = rows[static_cast<size_t>(t)];
+    for (int k = 1; k <= window; ++k) {
+      row.emplace_back(clamp(t + k), k / denominator);
+      row.emplace_back(clamp(t - k), -k / denominator);
+    }
+    merge(row);
+  }
+  return rows;
+}
+
+std::vector<WindowRow> compose(const std::vector<WindowRow>& outer, const std::vector<WindowRow>& inner) {
+  std::vector<WindowRow> rows(outer.size());
+  for (size_t t = 0; t < outer.size(); ++t) {
+    for (const auto& [middle, a] : outer[t])
+      for (const auto& [frame, b] : inner[static_cast<size_t>(middle)]) rows[t].emplace_back(frame, a * b);
+    merge(rows[t]);
+  }
+  return rows;
+}
+
+Eigen::MatrixXd apply_windows(const Eigen::VectorXd& statics, int window) {
+  const Eigen::Index frames = statics.size();
+  const std::vector<WindowRow> first = delta_window(frames, window);
+  const std::vector<WindowRow> second = compose(first, first);
+  Eigen::MatrixXd out(frames, 3);
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    out(t, kStatic) = statics[t];
+    out(t, kDelta) = dot(first[static_cast<size_t>(t)], statics);
+    out(t, kDeltaDelta) = dot(second[static_cast<size_t>(t)], statics);
+  }
+  return out;
+}
+
+Eigen::VectorXd mlpg(const Eigen::MatrixXd& means, const Eigen::MatrixXd& precisions, int window) {
+  const Eigen::Index frames = means.rows();
+  assert(means.cols() == 3 && precisions.rows() == frames && precisions.cols() == 3);
+  assert((precisions.array() >= 0.0).all() && (precisions.col(kStatic).array() > 0.0).all());
+  if (frames == 0) return Eigen::VectorXd();
+  const std::vector<WindowRow> first = delta_window(frames, window);
+  const std::vector<WindowRow> second = compose(first, first);
+  SymmetricBand a(frames, 4 * static_cast<Eigen::Index>(window));
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(frames);
+  // Each observation row r with precision p adds p r r^T to A and p mu r to b.
+  const auto add = [&](const WindowRow& row, double precision, double mean) {
+    if (precision == 0.0) return;
+    for (const auto& [i, ci] : row) {
+      b[i] += precision * mean * ci;
+      for (const auto& [j, cj] : row)
+        if (j <= i) a.at(i, j) += precision * ci * cj;
+    }
+  };
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    const size_t row = static_cast<size_t>(t);
+    a.at(t, t) += precisions(t, kStatic);
+    b[t] += precisions(t, kStatic) * means(t, kStatic);
+    add(first[row], precisions(t, kDelta), means(t, kDelta));
+    add(second[row], precisions(t, kDeltaDelta), means(t, kDeltaDelta));
+  }
+  return solve_band_spd(a, b);
+}
+
+}  // namespace likeness::synth
