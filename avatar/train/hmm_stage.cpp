@@ -70,6 +70,7 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
       for (const auto& unit : lexicon.lookup(w).front().units) u.models.push_back(unit);
     u.models.push_back(kSil);
     const bool is_dev = options.dev_every > 0 && int(i) % options.dev_every == options.dev_every - 1;
+    if (is_dev) result.dev_ids.push_back(u.id);
     (is_dev ? dev : train).push_back(std::move(u));
     (is_dev ? dev_words : train_words).push_back(word_alternatives(words, lexicon));
   }
@@ -138,6 +139,7 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
   result.tied_states = clustered.states_after;
   result.trees = int(clustered.trees.size());
   for (const auto& t : clustered.trees) result.tree_lines.push_back(hmm::describe(t));
+  result.tree_summaries = clustered.trees;
   log("hmm: " + std::to_string(clustered.trees.size()) + " trees, states " + std::to_string(clustered.states_before) +
       " -> " + std::to_string(clustered.states_after));
   run(tri, train, options.tied_passes, "tied");

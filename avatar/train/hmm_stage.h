@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "avatar/capture/grid_corpus.h"
+#include "avatar/hmm/clustering.h"
 #include "avatar/hmm/model_set.h"
 #include "avatar/speech/lexicon.h"
 
@@ -45,6 +46,8 @@ struct HmmStageResult {
   int triphones_seen = 0, tied_states = 0, states_before_tying = 0, trees = 0;
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame
   std::vector<std::string> tree_lines;  // one per tree
+  std::vector<hmm::TreeSummary> tree_summaries;  // the same, as numbers (for the report)
+  std::vector<std::string> dev_ids;              // the held-out clips, in order
 };
 
 // The 27-dimensional observations: alpha, first and second derivatives.

@@ -13,6 +13,8 @@
 #include "avatar/train/model_files.h"
 #include "avatar/train/motion_stage.h"
 #include "avatar/train/hmm_stage.h"
+#include "avatar/train/report_logs.h"
+#include "avatar/train/report_stage.h"
 #include "avatar/hmm/model_file.h"
 #include "avatar/speech/lexicon.h"
 
@@ -44,6 +46,8 @@ TrainReport run_training(const TrainOptions& options) {
   TrainReport report;
   const fs::path work = options.work_dir.empty() ? options.model_dir / "work" : options.work_dir;
   const fs::path tracks_dir = work / "tracks";
+  // Wall time and peak memory per stage, for the report (kept current after every stage).
+  StageTimer timer(work / "stage_times.txt");
 
   // The corpus: good clips sorted by id, bad files listed with their reasons.
   capture::Corpus corpus = capture::read_corpus(options.data_dir);
@@ -58,6 +62,7 @@ TrainReport run_training(const TrainOptions& options) {
   // Stage track (the tracker reuses fresh cache files, so a rerun only tracks what is missing).
   std::vector<ClipInput> inputs;
   if (wants(options, "track") || wants(options, "motion")) {
+    timer.begin();
     std::vector<capture::ClipJob> jobs;
     for (const auto& c : corpus.clips) jobs.push_back({c.id, c.video});
     capture::DatasetOptions track_options;
@@ -74,6 +79,8 @@ TrainReport run_training(const TrainOptions& options) {
     for (size_t i = 0; i < tracked.clips.size(); ++i)
       if (tracked.clips[i].outcome == capture::ClipOutcome::kTracked)
         inputs.push_back({corpus.clips[i].id, tracked.clips[i].track, corpus.clips[i].words});
+    save_track_log(make_track_log(corpus.clips.size(), corpus.errors, tracked.summary), work / "track_summary.txt");
+    timer.end("track", false);
   }
 
   // Stage motion.
@@ -81,9 +88,10 @@ TrainReport run_training(const TrainOptions& options) {
     const fs::path basis_path = options.model_dir / "motion_basis.txt";
     const fs::path landmarks_path = options.model_dir / "landmarks.txt";
     const fs::path alphas_path = work / "alphas.txt";
+    timer.begin();
     std::vector<fs::path> track_files;
     for (const auto& c : inputs) track_files.push_back(capture::cache_path(tracks_dir, c.id));
-    bool up_to_date = fresh({basis_path, landmarks_path, alphas_path}, track_files);
+    bool up_to_date = fresh({basis_path, landmarks_path, alphas_path, work / "motion_summary.txt"}, track_files);
     if (up_to_date) {
       // The same clips as now? (A different --limit changes the set.)
       std::set<std::string> have;
@@ -108,19 +116,23 @@ TrainReport run_training(const TrainOptions& options) {
       std::vector<ClipAlphas> alphas;
       for (const auto& c : motion.clips) alphas.push_back({c.id, c.alphas});
       save_alphas(alphas, options.modes, alphas_path);
+      save_motion_log(make_motion_log(motion), work / "motion_summary.txt");
       char line[160];
       std::snprintf(line, sizeof line, "motion: %zu clips, %zu frames; variance explained by 3 / 9 modes: %.1f%% / %.1f%%",
                     motion.clips.size(), motion.frames_used, 100.0 * motion.landmarks.explained(3),
                     100.0 * motion.landmarks.explained(options.modes));
       options.log(line);
     }
+    timer.end("motion", up_to_date);
   }
   // Stage hmm.
   if (wants(options, "hmm")) {
     const fs::path alphas_path = work / "alphas.txt";
     const fs::path mono_path = options.model_dir / "hmm_monophone.txt";
     const fs::path tied_path = options.model_dir / "hmm_tied.txt";
-    if (fresh({mono_path, tied_path}, {alphas_path})) {
+    timer.begin();
+    const bool up_to_date = fresh({mono_path, tied_path, work / "hmm_log.txt"}, {alphas_path});
+    if (up_to_date) {
       options.log("hmm: outputs are up to date, skipped");
       report.skipped_stages.push_back("hmm");
     } else {
@@ -142,9 +154,17 @@ TrainReport run_training(const TrainOptions& options) {
       const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
       hmm::save_model_set(hmm.monophones, mono_path);
       hmm::save_model_set(hmm.tied, tied_path);
+      save_hmm_log(make_hmm_log(hmm), work / "hmm_log.txt");
       report.dev_monophone_ll = hmm.dev_monophone_ll;
       report.dev_tied_ll = hmm.dev_tied_ll;
     }
+    timer.end("hmm", up_to_date);
+  }
+  // Stage report: from the files the stages above left, so it also runs by itself.
+  if (wants(options, "report")) {
+    timer.begin();
+    report.report_path = run_report_stage({options.model_dir, work, options.data_dir}, options.log).report;
+    timer.end("report", false);
   }
   return report;
 }

@@ -5,6 +5,8 @@
 //   motion  MODEL/motion_basis.txt (modes + blink on the prototype), MODEL/landmarks.txt,
 //           WORK/alphas.txt (alpha_t of every clip)
 //   hmm     MODEL/hmm_monophone.txt, MODEL/hmm_tied.txt (hmm_stage.h)
+//   report  MODEL/report.md with MODEL/report/*.png (report_stage.h), from the files the others
+//           leave in WORK: track_summary.txt, motion_summary.txt, hmm_log.txt, stage_times.txt
 // The hmm and report stages follow the same pattern (see docs/training.md for their state).
 #include <cstddef>
 #include <filesystem>
@@ -21,7 +23,7 @@ struct TrainOptions {
   int limit = 0;                    // first N clips (sorted by id); 0 = all
   int modes = 9;                    // N, the paper's choice
   unsigned threads = 0;             // 0 = all cores
-  std::vector<std::string> stages{"track", "motion", "hmm"};
+  std::vector<std::string> stages{"track", "motion", "hmm", "report"};
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };
@@ -33,6 +35,7 @@ struct TrainReport {
   std::vector<double> explained;  // cumulative variance explained by 1..N modes
   std::vector<std::string> skipped_stages;
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame, when the hmm stage ran
+  std::filesystem::path report_path;                 // MODEL/report.md, when the report stage ran
 };
 
 // Throws likeness::Error for problems that stop the run (no data folder, no usable clip);
