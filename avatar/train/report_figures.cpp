@@ -41,7 +41,7 @@ void draw_band(plot::Chart& chart, const std::vector<FrameSpan>& spans, double r
     if (!s.silence) alternate = !alternate;
     chart.span(s.first, s.end, row + 0.1, row + 0.9, colour, plot::kGrey);
     const int room = chart.pixel(s.end, 0).x - chart.pixel(s.first, 0).x - 2;
-    for (double scale : {0.42, 0.34})
+    for (double scale : {0.42, 0.34, 0.28})
       if (plot::text_width(s.label, scale) <= room) {
         chart.label(0.5 * (s.first + s.end), row + 0.35, s.label, Anchor::kCentre, scale);
         break;

@@ -47,9 +47,11 @@ void data_section(std::ostream& out, const ReportContent& c) {
   out << "\n## Data\n\n| | |\n|---|---|\n"
       << "| clips listed | " << t.clips_listed << " |\n"
       << "| corpus errors (bad or unpaired files, not listed) | " << t.corpus_errors.size() << " |\n"
-      << "| clips tracked | " << t.tracked << " (" << t.from_cache << " of all outcomes from the cache) |\n"
+      << "| clips tracked | " << t.tracked << " |\n"
       << "| clips dropped | " << t.dropped << " |\n"
       << "| clips failed | " << t.failed << " |\n"
+      << "| outcomes (tracked, dropped or failed) read from the track cache | " << t.from_cache << " of "
+      << t.tracked + t.dropped + t.failed << " |\n"
       << "| frames interpolated / still lost after gap filling | " << t.frames_interpolated << " / " << t.frames_lost
       << " |\n"
       << "| motion: clips / frames used for the PCA / frames held at a neighbour's value | " << c.motion.clips << " / "
