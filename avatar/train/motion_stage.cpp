@@ -13,6 +13,8 @@ namespace {
 
 using capture::FrameStatus;
 
+constexpr int kRestFrames = 3;
+
 Eigen::Matrix2Xd frame_points(const capture::ClipTrack& track, int f) {
   const auto p = track.frame(f);
   Eigen::Matrix2Xd m(2, capture::kPointCount);
@@ -100,7 +102,10 @@ MotionStageResult run_motion_stage(const std::vector<ClipInput>& clips, const me
         speech_start = capture::align_units_to_frame(w.start, c.track.fps);
         break;
       }
-    const int rest_end = std::clamp(speech_start - 1, 1, frames);  // one frame before the lips move
+    // The first frames only: GRID speakers often move (breathe, part the lips) during the long
+    // leading silence, and a rest averaged over all of it is not a rest. Three frames (120 ms)
+    // average out tracker jitter; never past one frame before the first word.
+    const int rest_end = std::clamp(std::min(speech_start - 1, kRestFrames), 1, frames);
     Eigen::Matrix2Xd rest = Eigen::Matrix2Xd::Zero(2, capture::kPointCount);
     for (int f = 0; f < rest_end; ++f) rest += m.normalised[size_t(f)];
     m.rest = rest / double(rest_end);
