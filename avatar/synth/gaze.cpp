@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <utility>
 #include <string>
 
 #include "avatar/common/error.h"
@@ -11,6 +11,17 @@
 
 namespace likeness::synth {
 namespace {
+
+// Unit vectors of the 8 direction bins (0 deg = right, counter-clockwise), exact on the axes.
+constexpr double kHalfSqrt2 = 0.70710678118654752440;
+constexpr std::array<std::pair<double, double>, 8> kDirections = {{{1.0, 0.0},
+                                                                    {kHalfSqrt2, kHalfSqrt2},
+                                                                    {0.0, 1.0},
+                                                                    {-kHalfSqrt2, kHalfSqrt2},
+                                                                    {-1.0, 0.0},
+                                                                    {-kHalfSqrt2, -kHalfSqrt2},
+                                                                    {0.0, -1.0},
+                                                                    {kHalfSqrt2, -kHalfSqrt2}}};
 
 const IntervalStats& interval_stats(const GazeParams& p, GazeMode mode, bool mutual) {
   if (mode == GazeMode::kTalking) return mutual ? p.talking_mutual : p.talking_away;
@@ -108,9 +119,8 @@ std::vector<Saccade> gaze_schedule(double total_seconds, std::span<const ModeSpa
     GazeAngles to;
     if (mutual) {
       const double magnitude = draw_magnitude(random, params);
-      const int bin = random.categorical(params.direction_percent.data(), 8);
-      const double direction = bin * std::numbers::pi / 4.0;
-      to = {magnitude * std::cos(direction), magnitude * std::sin(direction)};
+      const auto [x, y] = kDirections[static_cast<size_t>(random.categorical(params.direction_percent.data(), 8))];
+      to = {magnitude * x, magnitude * y};
     }
     Saccade s;
     s.start = t;
@@ -131,7 +141,8 @@ GazeAngles gaze_at(std::span<const Saccade> saccades, double t) {
                                      [](double time, const Saccade& s) { return time < s.start; });
   if (next == saccades.begin()) return {};
   const Saccade& s = *(next - 1);
-  const double k = s.duration > 0.0 ? minimum_jerk((t - s.start) / s.duration) : 1.0;
+  if (t >= s.start + s.duration) return {s.to_yaw, s.to_pitch};  // fixating: exactly the target
+  const double k = minimum_jerk((t - s.start) / s.duration);
   return {s.from_yaw + k * (s.to_yaw - s.from_yaw), s.from_pitch + k * (s.to_pitch - s.from_pitch)};
 }
 

@@ -55,27 +55,48 @@ std::vector<WindowRow> compose(const std::vector<WindowRow>& outer, const std::v
   return rows;
 }
 
-Eigen::MatrixXd apply_windows(const Eigen::VectorXd& statics, int window) {
+std::vector<WindowRow> second_difference(Eigen::Index frames) {
+  const auto clamp = [&](Eigen::Index t) { return std::clamp<Eigen::Index>(t, 0, frames - 1); };
+  std::vector<WindowRow> rows(static_cast<size_t>(frames));
+  for (Eigen::Index t = 0; t < frames; ++t) {
+    WindowRow& row = rows[static_cast<size_t>(t)];
+    row = {{clamp(t + 1), 1.0}, {t, -2.0}, {clamp(t - 1), 1.0}};
+    merge(row);
+  }
+  return rows;
+}
+
+Windows make_windows(Eigen::Index frames, int window, double spline_weight) {
+  assert(window >= 1 && spline_weight >= 0.0);
+  Windows out;
+  out.delta = delta_window(frames, window);
+  out.delta_delta = compose(out.delta, out.delta);
+  out.spline = second_difference(frames);
+  out.spline_weight = spline_weight;
+  out.bandwidth = 4 * static_cast<Eigen::Index>(window);
+  return out;
+}
+
+Eigen::MatrixXd apply_windows(const Eigen::VectorXd& statics, const Windows& windows) {
   const Eigen::Index frames = statics.size();
-  const std::vector<WindowRow> first = delta_window(frames, window);
-  const std::vector<WindowRow> second = compose(first, first);
+  assert(windows.delta.size() == static_cast<size_t>(frames));
   Eigen::MatrixXd out(frames, 3);
   for (Eigen::Index t = 0; t < frames; ++t) {
     out(t, kStatic) = statics[t];
-    out(t, kDelta) = dot(first[static_cast<size_t>(t)], statics);
-    out(t, kDeltaDelta) = dot(second[static_cast<size_t>(t)], statics);
+    out(t, kDelta) = dot(windows.delta[static_cast<size_t>(t)], statics);
+    out(t, kDeltaDelta) = dot(windows.delta_delta[static_cast<size_t>(t)], statics);
   }
   return out;
 }
 
-Eigen::VectorXd mlpg(const Eigen::MatrixXd& means, const Eigen::MatrixXd& precisions, int window) {
+Eigen::VectorXd mlpg(const Eigen::MatrixXd& means, const Eigen::MatrixXd& precisions, const Windows& windows) {
   const Eigen::Index frames = means.rows();
   assert(means.cols() == 3 && precisions.rows() == frames && precisions.cols() == 3);
+  assert(windows.delta.size() == static_cast<size_t>(frames) && windows.delta_delta.size() == windows.delta.size() &&
+         windows.spline.size() == windows.delta.size() && windows.bandwidth >= 2);
   assert((precisions.array() >= 0.0).all() && (precisions.col(kStatic).array() > 0.0).all());
   if (frames == 0) return Eigen::VectorXd();
-  const std::vector<WindowRow> first = delta_window(frames, window);
-  const std::vector<WindowRow> second = compose(first, first);
-  SymmetricBand a(frames, 4 * static_cast<Eigen::Index>(window));
+  SymmetricBand a(frames, windows.bandwidth);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(frames);
   // Each observation row r with precision p adds p r r^T to A and p mu r to b.
   const auto add = [&](const WindowRow& row, double precision, double mean) {
@@ -90,8 +111,9 @@ Eigen::VectorXd mlpg(const Eigen::MatrixXd& means, const Eigen::MatrixXd& precis
     const size_t row = static_cast<size_t>(t);
     a.at(t, t) += precisions(t, kStatic);
     b[t] += precisions(t, kStatic) * means(t, kStatic);
-    add(first[row], precisions(t, kDelta), means(t, kDelta));
-    add(second[row], precisions(t, kDeltaDelta), means(t, kDeltaDelta));
+    add(windows.delta[row], precisions(t, kDelta), means(t, kDelta));
+    add(windows.delta_delta[row], precisions(t, kDeltaDelta), means(t, kDeltaDelta));
+    add(windows.spline[row], windows.spline_weight * precisions(t, kDeltaDelta), means(t, kDeltaDelta));
   }
   return solve_band_spd(a, b);
 }

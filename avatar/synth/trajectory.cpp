@@ -50,6 +50,8 @@ Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequenc
   check_rate(options.model_fps, "model frame rate");
   if (!std::isfinite(options.dynamic_weight) || options.dynamic_weight < 0.0)
     throw Error("dynamic weight " + std::to_string(options.dynamic_weight) + " is not a finite number >= 0");
+  if (!std::isfinite(options.spline_weight) || options.spline_weight < 0.0)
+    throw Error("spline weight " + std::to_string(options.spline_weight) + " is not a finite number >= 0");
   if (options.window < 1) throw Error("regression window " + std::to_string(options.window) + " is not >= 1");
   const int frames = frame_count(sequence.duration, options.fps);
   const std::vector<int> states = frame_states(sequence, options.fps, frames);
@@ -58,6 +60,7 @@ Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequenc
   const double scale[3] = {1.0, r, r * r};
   const double weight[3] = {1.0, options.dynamic_weight, options.dynamic_weight};
 
+  const Windows windows = make_windows(frames, options.window, options.spline_weight);
   Eigen::MatrixXd out(frames, n);
   Eigen::MatrixXd means(frames, 3), precisions(frames, 3);
   for (int d = 0; d < n; ++d) {
@@ -69,7 +72,7 @@ Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequenc
         precisions(f, s) = weight[s] / (state.variance[column] * scale[s] * scale[s]);
       }
     }
-    out.col(d) = mlpg(means, precisions, options.window);
+    out.col(d) = mlpg(means, precisions, windows);
   }
   return out;
 }

@@ -10,7 +10,10 @@
 // Gaussians are rescaled to the output rate:
 //
 //   delta:        mean * r,    variance * r^2
-//   delta-delta:  mean * r^2,  variance * r^4.
+//   delta-delta:  mean * r^2,  variance * r^4
+//
+// (the spline term of mlpg.h measures the same c'' / R^2 and takes the delta-delta statistics,
+// so it is rescaled with them).
 //
 // In continuous time this keeps the trajectory independent of R: the static term summed over
 // the frames grows with R, and each dynamic term, (d alpha/dt / R - mu'/R)^2 / (v'/R^2) per
@@ -23,6 +26,7 @@
 
 #include "avatar/hmm/deltas.h"
 #include "avatar/hmm/model_set.h"
+#include "avatar/synth/mlpg.h"
 #include "avatar/synth/state_sequence.h"
 
 namespace likeness::synth {
@@ -33,10 +37,11 @@ inline constexpr double kModelFps = 25.0;
 struct TrajectoryOptions {
   double fps = kModelFps;        // output frame rate, > 0
   double model_fps = kModelFps;  // the rate of the model's dynamic features, > 0
-  // Multiplies the precisions of the delta and delta-delta terms: 1 is maximum likelihood, 0
-  // drops the dynamics and gives the step function of the states' static means.
+  // Multiplies the precisions of the delta, delta-delta and spline terms: 1 is the model's
+  // balance, 0 drops the dynamics and gives the step function of the states' static means.
   double dynamic_weight = 1.0;
-  int window = hmm::kDeltaWindow;  // the regression window of training
+  int window = hmm::kDeltaWindow;        // the regression window of training
+  double spline_weight = kSplineWeight;  // the variational-spline term of mlpg.h; 0: pure ML
 };
 
 // Frames covering [0, duration): frame f shows time f / fps; at least 1.
