@@ -21,6 +21,11 @@ using Clock = std::chrono::steady_clock;
 [[noreturn]] void child_main(int fd, pid_t parent, const std::function<void(int)>& work) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);  // the parent died before prctl took effect
+  // Drop the descriptors inherited from the parent, above all the write ends of other calls'
+  // pipes (a fork from another thread copies them): their readers see end-of-file only once
+  // every copy is closed.
+  if (fd > 3) close_range(3, static_cast<unsigned>(fd) - 1, 0);
+  close_range(static_cast<unsigned>(fd) + 1, ~0u, 0);
   for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP}) signal(sig, SIG_DFL);
   int status = 0;
   try {

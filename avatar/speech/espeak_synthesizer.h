@@ -6,7 +6,8 @@
 // eSpeak NG has reported crashes on some inputs, a hang on long text, global state and a leak
 // per voice change, and none of that can reach the caller. A crash is a likeness::Error that
 // names the signal, a hang one that names the timeout. The cost is a process start and an eSpeak
-// initialisation per call, about 0.1 s.
+// initialisation per call (20-80 ms measured). synthesize() may run on several threads at once:
+// each call has its own child and eSpeak state.
 //
 // Text: UTF-8; invalid bytes and control characters become spaces (counted in warnings). At
 // most kMaxCharacters code points per call, more is a likeness::Error (split the text; a kiosk

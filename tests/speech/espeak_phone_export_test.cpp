@@ -46,8 +46,10 @@ PhoneTiming planted() {
   return t;
 }
 
+// One directory per test: ctest runs them in parallel.
 fs::path output_dir() {
-  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "espeak_phone_export";
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "espeak_phone_export" /
+                       testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return dir;
 }

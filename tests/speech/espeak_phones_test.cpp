@@ -65,7 +65,12 @@ std::string cmu(std::string_view name) {
   const EspeakPhone p = map_espeak_phone(name);
   if (p.kind == EspeakPhoneKind::kPause) return "SIL";
   if (p.kind == EspeakPhoneKind::kMarker) return "-";
-  return std::string(p.cmu[0]) + (p.size() == 2 ? " " + std::string(p.cmu[1]) : "");
+  std::string out(p.cmu[0]);  // appended piecewise: GCC 12 -O2 warns falsely (-Wrestrict) on a + chain
+  if (p.size() == 2) {
+    out += ' ';
+    out += p.cmu[1];
+  }
+  return out;
 }
 
 TEST(EspeakPhones, VowelsDiphthongsAndRColouring) {

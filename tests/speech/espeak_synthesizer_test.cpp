@@ -2,6 +2,7 @@
 // and awkward input never takes the test process down.
 #include <gtest/gtest.h>
 
+#include <future>
 #include <random>
 
 #include "avatar/common/error.h"
@@ -221,6 +222,20 @@ TEST(EspeakSynthesizer, LongTextAcrossPieces) {
   expect_consistent(s);
   const auto phones = phones_of(s);
   EXPECT_GT(std::count(phones.begin(), phones.end(), "F"), 2 * 40);  // every "photograph" said
+}
+
+TEST(EspeakSynthesizer, ConcurrentCallsAgreeWithSerialOnes) {
+  const std::vector<std::string> texts = {"Hello world.", "Peter picked a pepper.", "About a photograph.",
+                                          "Bob bought a big blue balloon."};
+  std::vector<std::future<SynthesizedSpeech>> running;
+  for (int round = 0; round < 2; ++round)
+    for (const auto& t : texts) running.push_back(std::async(std::launch::async, [&t] { return synthesizer().synthesize(t); }));
+  for (size_t k = 0; k < running.size(); ++k) {
+    const SynthesizedSpeech parallel = running[k].get();
+    const SynthesizedSpeech serial = synthesizer().synthesize(texts[k % texts.size()]);
+    EXPECT_EQ(parallel.audio, serial.audio) << k;
+    EXPECT_EQ(labels(parallel), labels(serial)) << k;
+  }
 }
 
 }  // namespace
