@@ -25,7 +25,7 @@
 // acceleration the state expects (its delta-delta mean), with spline_weight times the
 // delta-delta precision. It measures what the delta-delta measures where both see (slow motion,
 // where both are c''), so a small weight leaves the ML fit nearly as it is (0.05: the fit to
-// the state means changes by 9%) and fills the blind frequencies. spline_weight = 0 is pure ML.
+// the state means changes by 8%) and fills the blind frequencies. spline_weight = 0 is pure ML.
 // Without dynamic terms (their precisions 0) the solution is the static means themselves.
 #include <Eigen/Core>
 #include <utility>

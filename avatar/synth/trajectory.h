@@ -18,9 +18,11 @@
 // In continuous time this keeps the trajectory independent of R: the static term summed over
 // the frames grows with R, and each dynamic term, (d alpha/dt / R - mu'/R)^2 / (v'/R^2) per
 // frame, is rate-free per frame and so grows with R as well; the balance between fitting the
-// means and following the learned dynamics is the same at 25, 30 or 60 fps. (The window spans
-// +-2 frames, i.e. a shorter time at a higher rate; for motion that is smooth over 80 ms this
-// changes the measured derivative little. The test at 25 and 50 fps bounds the difference.)
+// means and following the learned dynamics is the same at 25, 30 or 60 fps. The window spans
+// +-2 frames, a shorter time at a higher rate, so this holds for motion that is slow against
+// 80 ms: the planted test (settling over 4.6 frames) agrees within 5% of its range at 25, 50
+// and 75 fps, and a sentence from the committed models within 8% at 25 and 50 fps, against 22%
+// without the rescaling (README.md).
 #include <Eigen/Core>
 #include <vector>
 
@@ -36,7 +38,8 @@ inline constexpr double kModelFps = 25.0;
 
 struct TrajectoryOptions {
   double fps = kModelFps;        // output frame rate, > 0
-  double model_fps = kModelFps;  // the rate of the model's dynamic features, > 0
+  double model_fps = kModelFps;  // the rate of the model's dynamic features, > 0 (the model
+                                 // file does not record it)
   // Multiplies the precisions of the delta, delta-delta and spline terms: 1 is the model's
   // balance, 0 drops the dynamics and gives the step function of the states' static means.
   double dynamic_weight = 1.0;
