@@ -5,6 +5,7 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/word_line_reader.h"
 #include "avatar/hmm/model_file.h"
 
 namespace likeness::hmm {
@@ -13,53 +14,10 @@ namespace {
 // Bounds that no real model reaches but that stop a corrupt count from allocating gigabytes.
 constexpr long long kMaxDim = 4096, kMaxCount = 10'000'000, kMaxMatrix = 66, kMaxPhones = 1000;
 
-class Reader {
+// The shared line reader plus this format's two record shapes.
+class Reader : public WordLineReader {
  public:
-  Reader(const std::string& text, const std::string& source) : in_(text), source_(source) {}
-
-  // The next non-blank, non-comment line split into words; `key` must be its first word.
-  const std::vector<std::string>& line(const std::string& key) {
-    std::string text;
-    while (std::getline(in_, text)) {
-      ++number_;
-      if (!text.empty() && text.back() == '\r') text.pop_back();
-      std::istringstream words(text);
-      words_.clear();
-      for (std::string w; words >> w;) words_.push_back(std::move(w));
-      if (words_.empty() || words_[0][0] == '#') continue;
-      if (!key.empty() && words_[0] != key) fail("expected '" + key + "', found '" + words_[0] + "'");
-      return words_;
-    }
-    fail("file ends early (truncated?) while expecting '" + key + "'");
-  }
-
-  [[noreturn]] void fail(const std::string& why) const {
-    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
-  }
-
-  void expect_words(size_t count, const std::string& what) const {
-    if (words_.size() != count)
-      fail(what + ": expected " + std::to_string(count - 1) + " values, found " + std::to_string(words_.size() - 1));
-  }
-
-  long long integer(size_t index, long long low, long long high, const std::string& what) const {
-    const std::string& w = words_.at(index);
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || end != w.data() + w.size()) fail(what + ": '" + w + "' is not an integer");
-    if (value < low || value > high)
-      fail(what + " " + w + " is out of range [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-    return value;
-  }
-
-  double real(size_t index, const std::string& what) const {
-    const std::string& w = words_.at(index);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(value))
-      fail(what + ": '" + w + "' is not a finite number");
-    return value;
-  }
+  using WordLineReader::WordLineReader;
 
   // "key v_1 .. v_dim" as a vector; positive values only when asked.
   Eigen::VectorXd vector(const std::string& key, int dim, bool positive, const std::string& what) {
@@ -68,7 +26,7 @@ class Reader {
     Eigen::VectorXd v(dim);
     for (int d = 0; d < dim; ++d) {
       v[d] = real(d + 1, what);
-      if (positive && v[d] <= 0.0) fail(what + " value " + std::to_string(d) + " is " + words_[d + 1] + ", not positive");
+      if (positive && v[d] <= 0.0) fail(what + " value " + std::to_string(d) + " is " + words()[d + 1] + ", not positive");
     }
     return v;
   }
@@ -78,30 +36,6 @@ class Reader {
     expect_words(2, "'" + key + " <count>'");
     return integer(1, 0, high, key);
   }
-
-  const std::vector<std::string>& words() const { return words_; }
-
-  // Records are numbered 0, 1, ... in order; a gap or a swap means a damaged file.
-  void sequence_number(size_t index, long long expected, const std::string& what) const {
-    if (words_.at(index) != std::to_string(expected))
-      fail("expected " + what + " " + std::to_string(expected) + ", found " + words_.at(index));
-  }
-
-  // True when only blank and comment lines remain.
-  bool at_end() {
-    for (std::string text; std::getline(in_, text);) {
-      ++number_;
-      const size_t first = text.find_first_not_of(" \t\r");
-      if (first != std::string::npos && text[first] != '#') return false;
-    }
-    return true;
-  }
-
- private:
-  std::istringstream in_;
-  std::string source_;
-  std::vector<std::string> words_;
-  int number_ = 0;
 };
 
 void read_states(Reader& r, ModelSet& set) {

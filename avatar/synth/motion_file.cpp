@@ -4,6 +4,7 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/word_line_reader.h"
 #include "avatar/synth/motion_track.h"
 #include "avatar/synth/state_sequence.h"
 
@@ -19,81 +20,22 @@ void put(std::ostringstream& out, double value) {
   out.write(buffer, result.ptr - buffer);
 }
 
-class Reader {
+// The shared line reader plus this format's "key value" records.
+class Reader : public WordLineReader {
  public:
-  Reader(const std::string& text, const std::string& source) : in_(text), source_(source) {}
+  using WordLineReader::WordLineReader;
 
-  // The next non-blank, non-comment line split into words; `key` must be its first word.
-  const std::vector<std::string>& line(const std::string& key) {
-    for (std::string text; std::getline(in_, text);) {
-      ++number_;
-      if (!text.empty() && text.back() == '\r') text.pop_back();
-      std::istringstream words(text);
-      words_.clear();
-      for (std::string w; words >> w;) words_.push_back(std::move(w));
-      if (words_.empty() || words_[0][0] == '#') continue;
-      if (words_[0] != key) fail("expected '" + key + "', found '" + words_[0] + "'");
-      return words_;
-    }
-    fail("file ends early (truncated?) while expecting '" + key + "'");
-  }
-
-  [[noreturn]] void fail(const std::string& why) const {
-    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
-  }
-
-  void expect_words(size_t count, const std::string& what) const {
-    if (words_.size() != count)
-      fail(what + ": expected " + std::to_string(count - 1) + " values, found " + std::to_string(words_.size() - 1));
-  }
-
-  long long integer(size_t index, long long low, long long high, const std::string& what) const {
-    const std::string& w = words_.at(index);
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || end != w.data() + w.size()) fail(what + ": '" + w + "' is not an integer");
-    if (value < low || value > high)
-      fail(what + " " + w + " is out of range [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-    return value;
-  }
-
-  double real(size_t index, const std::string& what) const {
-    const std::string& w = words_.at(index);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(value))
-      fail(what + ": '" + w + "' is not a finite number");
-    return value;
-  }
-
-  // "key value" lines.
   long long count(const std::string& key, long long low, long long high) {
     line(key);
     expect_words(2, "'" + key + " <count>'");
     return integer(1, low, high, key);
   }
+
   double number(const std::string& key) {
     line(key);
     expect_words(2, "'" + key + " <value>'");
     return real(1, key);
   }
-
-  const std::vector<std::string>& words() const { return words_; }
-
-  bool at_end() {
-    for (std::string text; std::getline(in_, text);) {
-      ++number_;
-      const size_t first = text.find_first_not_of(" \t\r");
-      if (first != std::string::npos && text[first] != '#') return false;
-    }
-    return true;
-  }
-
- private:
-  std::istringstream in_;
-  std::string source_;
-  std::vector<std::string> words_;
-  int number_ = 0;
 };
 
 // The checks on a frame's values, shared by validate() and the reader.
