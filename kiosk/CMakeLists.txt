@@ -4,8 +4,8 @@ add_library(likeness_app app/scene.cpp)
 target_include_directories(likeness_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avatar_common PRIVATE likeness_warnings)
 
-add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp)
-target_link_libraries(likeness PRIVATE likeness_app avatar_train CLI11::CLI11 likeness_warnings)
+add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp cli/cmd_plot.cpp)
+target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # window/: GLFW window, swapchain presenter, X11 screenshots (for the window tests).

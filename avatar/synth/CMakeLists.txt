@@ -10,5 +10,6 @@ add_library(avatar_synth
   blink.cpp
   gaze.cpp
   motion_file.cpp
-  synthesize.cpp)
+  synthesize.cpp
+  track_figure.cpp)
 target_link_libraries(avatar_synth PUBLIC avatar_hmm avatar_speech avatar_common Eigen3::Eigen PRIVATE likeness_warnings)

@@ -1,4 +1,5 @@
 #include "avatar/train/pipeline.h"
+#include "avatar/train/model_dir.h"
 
 #include <algorithm>
 #include <map>
@@ -85,8 +86,8 @@ TrainReport run_training(const TrainOptions& options) {
 
   // Stage motion.
   if (wants(options, "motion")) {
-    const fs::path basis_path = options.model_dir / "motion_basis.txt";
-    const fs::path landmarks_path = options.model_dir / "landmarks.txt";
+    const fs::path basis_path = ModelDir{options.model_dir}.basis();
+    const fs::path landmarks_path = ModelDir{options.model_dir}.landmarks();
     const fs::path alphas_path = work / "alphas.txt";
     timer.begin();
     std::vector<fs::path> track_files;
@@ -128,8 +129,8 @@ TrainReport run_training(const TrainOptions& options) {
   // Stage hmm.
   if (wants(options, "hmm")) {
     const fs::path alphas_path = work / "alphas.txt";
-    const fs::path mono_path = options.model_dir / "hmm_monophone.txt";
-    const fs::path tied_path = options.model_dir / "hmm_tied.txt";
+    const fs::path mono_path = ModelDir{options.model_dir}.monophones();
+    const fs::path tied_path = ModelDir{options.model_dir}.tied();
     timer.begin();
     const bool up_to_date = fresh({mono_path, tied_path, work / "hmm_log.txt"}, {alphas_path});
     if (up_to_date) {

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "avatar/train/plot.h"
+#include "avatar/common/plot.h"
 #include "avatar/train/report_logs.h"
 
 namespace likeness::train {
@@ -30,23 +30,6 @@ plot::Range padded(double lo, double hi, double pad) {
   if (!(hi > lo)) return {lo - 0.5, hi + 0.5};
   const double m = (hi - lo) * pad;
   return {lo - m, hi + m};
-}
-
-// Spans in one band of a chart whose y runs over [row, row + 1); a label that does not fit its
-// span is left out rather than overprinting its neighbours.
-void draw_band(plot::Chart& chart, const std::vector<FrameSpan>& spans, double row, const cv::Scalar& fill) {
-  bool alternate = false;
-  for (const auto& s : spans) {
-    const cv::Scalar colour = s.silence ? plot::kLightGrey : (alternate ? fill : plot::kSky);
-    if (!s.silence) alternate = !alternate;
-    chart.span(s.first, s.end, row + 0.1, row + 0.9, colour, plot::kGrey);
-    const int room = chart.pixel(s.end, 0).x - chart.pixel(s.first, 0).x - 2;
-    for (double scale : {0.42, 0.34, 0.28})
-      if (plot::text_width(s.label, scale) <= room) {
-        chart.label(0.5 * (s.first + s.end), row + 0.35, s.label, Anchor::kCentre, scale);
-        break;
-      }
-  }
 }
 
 }  // namespace
@@ -158,8 +141,8 @@ cv::Mat draw_alpha_figure(const std::string& clip_id, const Eigen::MatrixXd& alp
   top.legend(legend, frames - 0.5, 1.46 * extent, {Anchor::kRight, true});
 
   plot::Chart bands(canvas, cv::Rect(90, 380, 880, 110), {0.0, frames}, {0.0, 2.0});
-  draw_band(bands, words, 1.0, plot::kOrange);
-  draw_band(bands, phones, 0.0, plot::kGreen);
+  plot::draw_band(bands, words, 1.0, plot::kOrange);
+  plot::draw_band(bands, phones, 0.0, plot::kGreen);
   bands.axes("frame (25 per second)", "", 10, 0);
   plot::put_text(canvas, "words", {84, 410}, Anchor::kRight, 0.42);
   plot::put_text(canvas, "(align file)", {84, 426}, Anchor::kRight, 0.34);

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "avatar/common/plot.h"
+
 #include "avatar/mesh/mesh.h"
 #include "avatar/motion/basis_file.h"
 #include "avatar/train/hmm_stage.h"
@@ -30,11 +32,7 @@ cv::Mat draw_modes_figure(const mesh::Mesh& prototype, const motion::Basis& basi
 cv::Mat draw_likelihood_figure(const std::vector<PassLog>& passes, double dev_monophone_ll, double dev_tied_ll);
 
 // A labelled span of frames [first, end) (fractions allowed: the align file's times).
-struct FrameSpan {
-  std::string label;
-  double first = 0.0, end = 0.0;
-  bool silence = false;
-};
+using FrameSpan = plot::LabelledSpan;
 
 // The first `modes_shown` alpha_k over the clip's frames, over two bands: the words of the
 // corpus's align file and the phones of a forced alignment.

@@ -8,7 +8,7 @@
 
 #include "avatar/common/error.h"
 #include "avatar/motion/landmark_map.h"
-#include "avatar/train/plot.h"
+#include "avatar/common/plot.h"
 #include "avatar/train/report_figures.h"
 
 namespace likeness::train {

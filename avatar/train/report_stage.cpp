@@ -11,7 +11,8 @@
 #include "avatar/motion/basis_file.h"
 #include "avatar/speech/lexicon.h"
 #include "avatar/train/model_files.h"
-#include "avatar/train/plot.h"
+#include "avatar/common/plot.h"
+#include "avatar/train/model_dir.h"
 #include "avatar/train/report_alignment.h"
 #include "avatar/train/report_figures.h"
 #include "avatar/train/report_logs.h"
@@ -41,8 +42,9 @@ std::string join_words(const std::vector<std::string>& words) {
 ReportResult run_report_stage(const ReportOptions& options, const std::function<void(const std::string&)>& log) {
   const fs::path& model = options.model_dir;
   const fs::path& work = options.work_dir;
-  const fs::path landmarks_path = model / "landmarks.txt", basis_path = model / "motion_basis.txt";
-  const fs::path mono_path = model / "hmm_monophone.txt", tied_path = model / "hmm_tied.txt";
+  const ModelDir files{model};
+  const fs::path landmarks_path = files.landmarks(), basis_path = files.basis();
+  const fs::path mono_path = files.monophones(), tied_path = files.tied();
   const fs::path alphas_path = work / "alphas.txt", track_path = work / "track_summary.txt";
   const fs::path motion_path = work / "motion_summary.txt", hmm_log_path = work / "hmm_log.txt";
   const fs::path times_path = work / "stage_times.txt";

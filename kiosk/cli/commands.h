@@ -8,5 +8,6 @@ namespace likeness::cli {
 void add_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 }  // namespace likeness::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   likeness::cli::add_info_command(app);
   likeness::cli::add_render_command(app);
   likeness::cli::add_train_command(app);
+  likeness::cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

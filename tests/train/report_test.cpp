@@ -17,7 +17,7 @@
 #include "avatar/hmm/model_file.h"
 #include "avatar/train/model_files.h"
 #include "avatar/train/pipeline.h"
-#include "avatar/train/plot.h"
+#include "avatar/common/plot.h"
 #include "avatar/train/report_logs.h"
 #include "avatar/train/report_stage.h"
 

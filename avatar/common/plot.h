@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace likeness::train::plot {
+namespace likeness::plot {
 
 // BGR colours shared by the figures (a colour-blind-safe set: Okabe and Ito).
 inline const cv::Scalar kBlack{0, 0, 0}, kGrey{160, 160, 160}, kLightGrey{225, 225, 225},
@@ -79,7 +79,18 @@ class Chart {
   Range x_, y_;
 };
 
+// A labelled span along x, e.g. a word or a phone over time (fractions allowed).
+struct LabelledSpan {
+  std::string label;
+  double first = 0.0, end = 0.0;
+  bool silence = false;  // drawn muted and without a label colour
+};
+
+// A row of spans between data y = row + 0.1 and row + 0.9, alternating `fill` and sky blue,
+// each labelled at the largest of three text sizes that fits inside it (none if none fits).
+void draw_band(Chart& chart, std::span<const LabelledSpan> spans, double row, const cv::Scalar& fill);
+
 // Encodes a PNG and writes it atomically; throws likeness::Error naming the path on failure.
 void save_png(const cv::Mat& image, const std::filesystem::path& path);
 
-}  // namespace likeness::train::plot
+}  // namespace likeness::plot

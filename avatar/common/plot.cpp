@@ -1,4 +1,4 @@
-#include "avatar/train/plot.h"
+#include "avatar/common/plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 
-namespace likeness::train::plot {
+namespace likeness::plot {
 namespace {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -183,4 +183,19 @@ void save_png(const cv::Mat& image, const std::filesystem::path& path) {
   write_bytes_atomically(path, bytes);
 }
 
-}  // namespace likeness::train::plot
+void draw_band(Chart& chart, std::span<const LabelledSpan> spans, double row, const cv::Scalar& fill) {
+  bool alternate = false;
+  for (const auto& s : spans) {
+    const cv::Scalar colour = s.silence ? kLightGrey : (alternate ? fill : kSky);
+    if (!s.silence) alternate = !alternate;
+    chart.span(s.first, s.end, row + 0.1, row + 0.9, colour, kGrey);
+    const int room = chart.pixel(s.end, 0).x - chart.pixel(s.first, 0).x - 2;
+    for (double scale : {0.42, 0.34, 0.28})
+      if (text_width(s.label, scale) <= room) {
+        chart.label(0.5 * (s.first + s.end), row + 0.35, s.label, Anchor::kCentre, scale);
+        break;
+      }
+  }
+}
+
+}  // namespace likeness::plot
