@@ -7,6 +7,10 @@ target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avata
 add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp cli/cmd_plot.cpp)
 target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# likeness build (avatar/photo); it finds the bundled default photo in the source tree.
+target_sources(likeness PRIVATE cli/cmd_build.cpp)
+target_link_libraries(likeness PRIVATE avatar_photo)
+set_property(SOURCE cli/cmd_build.cpp APPEND PROPERTY COMPILE_DEFINITIONS LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # window/: GLFW window, swapchain presenter, X11 screenshots (for the window tests).
 find_package(X11 REQUIRED)
@@ -22,3 +26,10 @@ add_library(kiosk_window
   window/x11_screenshot.cpp)
 target_include_directories(kiosk_window PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_window PUBLIC engine avatar_common glfw PRIVATE X11::X11 likeness_warnings)
+
+# media/: video files (H.264 + AAC in MP4) through FFmpeg's libraries.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG_ENCODE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+add_library(kiosk_media media/mp4_writer.cpp)
+target_include_directories(kiosk_media PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG_ENCODE likeness_warnings)

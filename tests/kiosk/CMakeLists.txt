@@ -11,3 +11,12 @@ target_link_libraries(kiosk_window_tests PRIVATE likeness_test_support kiosk_win
 # LIKENESS_VULKAN_TEST_ENV (tests/CMakeLists.txt): no LeakSanitizer under lavapipe.
 likeness_discover_tests(kiosk_window_tests LABELS vulkan window RESOURCE_LOCK x_display
                         ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
+
+# kiosk/media: the MP4 writer, read back with FFmpeg's demuxer and OpenCV's reader.
+find_package(OpenCV REQUIRED COMPONENTS videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+add_executable(kiosk_media_tests mp4_writer_test.cpp)
+target_link_libraries(kiosk_media_tests PRIVATE kiosk_media PkgConfig::FFMPEG_PROBE opencv_videoio GTest::gtest_main likeness_warnings)
+target_compile_definitions(kiosk_media_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(kiosk_media_tests LABELS unit)
