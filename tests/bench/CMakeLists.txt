@@ -4,3 +4,8 @@ add_executable(engine_bench engine_bench.cpp)
 target_include_directories(engine_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine_bench PRIVATE likeness_app engine benchmark::benchmark likeness_warnings)
 set_target_properties(engine_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(synth_bench synth_bench.cpp)
+target_include_directories(synth_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(synth_bench PRIVATE avatar_synth avatar_speech_espeak avatar_train benchmark::benchmark likeness_warnings)
+set_target_properties(synth_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
