@@ -16,7 +16,7 @@ likeness_discover_tests(kiosk_window_tests LABELS vulkan window RESOURCE_LOCK x_
 find_package(OpenCV REQUIRED COMPONENTS videoio)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
-add_executable(kiosk_media_tests mp4_writer_test.cpp)
+add_executable(kiosk_media_tests mp4_writer_test.cpp audio_player_test.cpp)
 target_link_libraries(kiosk_media_tests PRIVATE kiosk_media PkgConfig::FFMPEG_PROBE opencv_videoio GTest::gtest_main likeness_warnings)
 target_compile_definitions(kiosk_media_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(kiosk_media_tests LABELS unit)
