@@ -30,6 +30,7 @@ target_link_libraries(kiosk_window PUBLIC engine avatar_common glfw PRIVATE X11:
 # media/: video files (H.264 + AAC in MP4) through FFmpeg's libraries.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG_ENCODE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
-add_library(kiosk_media media/mp4_writer.cpp)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+add_library(kiosk_media media/mp4_writer.cpp media/audio_player.cpp)
 target_include_directories(kiosk_media PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG_ENCODE likeness_warnings)
+target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG_ENCODE PkgConfig::SDL2 likeness_warnings)
