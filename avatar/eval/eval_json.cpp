@@ -1,0 +1,98 @@
+#include "avatar/eval/eval_json.h"
+
+#include <cmath>
+#include <ctime>
+
+#include "avatar/common/atomic_file.h"
+
+namespace likeness::eval {
+namespace {
+
+using nlohmann::json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+}  // namespace
+
+json report_json(const EvalReport& report, const EvalOptions& options) {
+  json out;
+  out["format"] = "likeness-eval 1";
+  out["data"] = options.data_dir.string();
+  out["model"] = options.model_dir.string();
+  out["timing"] = report.timing_name;
+  out["methods"] = report.methods;
+  out["threads"] = report.threads;
+  out["created"] = utc_now();
+
+  const EvalSummary& s = report.summary;
+  json summary = json::object();
+  for (const auto& [name, m] : s.methods)
+    summary[name] = {{"mouth_rmse_iod", number(m.mouth_rmse_iod)},
+                     {"aperture_r", number(m.aperture_r)},
+                     {"bilabial_closure", number(m.bilabial_closure)},
+                     {"aperture_lag_ms", number(m.aperture_lag_ms)},
+                     {"clips_with_r", m.clips_with_r},
+                     {"bilabial_segments", m.bilabial_segments}};
+  summary["align_word_median_ms"] = number(s.align_word_median_ms);
+  summary["align_word_p90_ms"] = number(s.align_word_p90_ms);
+  summary["word_boundaries"] = s.word_boundaries;
+  summary["speech_rtf"] = number(s.speech_rtf);
+  summary["text_rtf"] = number(s.text_rtf);
+  summary["speech_audio_seconds"] = s.speech_audio_seconds;
+  summary["speech_seconds"] = s.speech_seconds;
+  summary["text_audio_seconds"] = s.text_audio_seconds;
+  summary["text_seconds"] = s.text_seconds;
+  summary["clips"] = report.clips.size();
+  summary["skipped"] = report.skipped.size();
+  summary["tracks_from_cache"] = report.tracked_from_cache;
+  out["summary"] = summary;
+
+  json clips = json::array();
+  for (const ClipEval& c : report.clips) {
+    json methods = json::object();
+    for (const auto& [name, m] : c.methods)
+      methods[name] = {{"mouth_rmse_iod", number(m.mouth_rmse_iod)},
+                       {"aperture_r", number(m.aperture_r)},
+                       {"aperture_lag_ms", number(m.lag_ms)},
+                       {"bilabial_segments", m.bilabial_segments},
+                       {"bilabial_closed", m.bilabial_closed},
+                       {"frames_compared", m.frames_compared}};
+    clips.push_back({{"id", c.id},
+                     {"transcript", c.transcript},
+                     {"frames", c.frames},
+                     {"synth_frames", c.synth_frames},
+                     {"rest_frame", c.rest_frame},
+                     {"phones", c.phones},
+                     {"bilabial_segments", c.bilabial_segments},
+                     {"word_boundary_errors_ms", c.word_boundary_errors_ms},
+                     {"audio_seconds", c.audio_seconds},
+                     {"speech_seconds", c.speech_seconds},
+                     {"text_audio_seconds", c.text_audio_seconds},
+                     {"text_seconds", c.text_seconds},
+                     {"methods", methods},
+                     {"notes", c.notes}});
+  }
+  out["clips"] = clips;
+  json skipped = json::array();
+  for (const auto& s2 : report.skipped) skipped.push_back({{"id", s2.id}, {"reason", s2.reason}});
+  out["skipped"] = skipped;
+  return out;
+}
+
+void save_report(const json& json_report, const std::filesystem::path& path) {
+  // Replace invalid UTF-8 (a file name, an aligner warning) instead of throwing half-way.
+  const std::string text = json_report.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace likeness::eval

@@ -1,0 +1,103 @@
+#pragma once
+// `likeness eval`: synthesized motion against the real video, clip by clip.
+//
+// For each clip: the real video's 68-point track (dlib, cached per clip), normalised as training
+// normalised it; the clip's phone timing (the timing source: the speech aligner on the clip's
+// audio with the align file's words); the methods' alpha_t at the video's rate, each mapped back
+// to the 68 points from the clip's first usable frame as rest shape; the measures of metrics.h
+// against the real frames. Methods:
+//   static     the rest shape, alpha = 0 throughout (what a photograph alone gives);
+//   viseme     one target per phone at phone centres, linear in between (viseme_baseline.h);
+//   monophone  MLPG from the monophone HMM set (hmm_monophone.txt);
+//   full       MLPG from the tied-state triphone set (hmm_tied.txt).
+// Nothing about one clip stops the run: a clip that cannot be read, tracked or aligned is
+// skipped with its reason. Expected failures of the run itself (no data folder, no model file,
+// no clip left to evaluate) throw likeness::Error.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avatar/eval/clip_score.h"
+#include "avatar/eval/eval_data.h"
+#include "avatar/eval/timing_source.h"
+
+namespace likeness::eval {
+
+inline const std::vector<std::string>& all_methods() {
+  static const std::vector<std::string> methods{"static", "viseme", "monophone", "full"};
+  return methods;
+}
+
+enum class Split { kAll, kDev, kTrain };
+
+struct EvalOptions {
+  std::filesystem::path data_dir;
+  std::filesystem::path model_dir;  // landmarks.txt, hmm_monophone.txt, hmm_tied.txt
+  std::filesystem::path work_dir;   // the track cache goes to WORK/tracks; empty: no cache
+  std::vector<std::string> ids;     // only these clips (empty: all)
+  // kDev: the clips the hmm stage held out: of the clips `likeness train` reads (sorted by id,
+  // tracked and not dropped), every dev_every-th (hmm_stage.h); kTrain: the others. Needs every
+  // clip's track first (from the cache when it is there).
+  Split split = Split::kAll;
+  int dev_every = 10;
+  int limit = 0;         // the first N selected clips; 0 = all
+  unsigned threads = 0;  // 0 = hardware concurrency
+  std::vector<std::string> methods = all_methods();
+  TimingSourceFactory timing;  // required
+  std::string timing_name;     // what the report calls it ("aligner", "corpus")
+  bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
+  ScoreOptions score;
+  std::function<void(const std::string&)> log = [](const std::string&) {};
+  std::function<void(const std::string& stage, size_t done, size_t total)> progress;
+};
+
+struct ClipEval {
+  std::string id;
+  std::string transcript;
+  int frames = 0;           // real track
+  int synth_frames = 0;     // synthesized
+  int rest_frame = 0;
+  int phones = 0, bilabial_segments = 0;
+  std::map<std::string, MethodScore> methods;
+  std::vector<double> word_boundary_errors_ms;  // |start| and |end| differences, per word
+  double audio_seconds = 0.0, speech_seconds = 0.0;  // the speech path: timing + full synthesis
+  double text_audio_seconds = 0.0, text_seconds = 0.0;  // the text path
+  std::vector<std::string> notes;
+};
+
+struct MethodSummary {
+  double mouth_rmse_iod = 0.0;    // pooled over all frames of all clips
+  std::optional<double> aperture_r;       // mean over clips with a defined r
+  std::optional<double> bilabial_closure; // share of all segments
+  std::optional<double> aperture_lag_ms;  // median over clips
+  int clips_with_r = 0, bilabial_segments = 0;
+};
+
+struct EvalSummary {
+  std::map<std::string, MethodSummary> methods;
+  std::optional<double> align_word_median_ms, align_word_p90_ms;
+  std::optional<double> speech_rtf, text_rtf;  // seconds of audio per second of computation
+  double speech_audio_seconds = 0.0, speech_seconds = 0.0, text_audio_seconds = 0.0, text_seconds = 0.0;
+  int word_boundaries = 0;
+};
+
+struct EvalReport {
+  std::vector<ClipEval> clips;        // evaluated, in id order
+  std::vector<SkippedClip> skipped;   // with reasons, in id order
+  EvalSummary summary;
+  std::string timing_name;
+  std::vector<std::string> methods;
+  unsigned threads = 0;
+  size_t tracked_from_cache = 0;
+};
+
+EvalReport run_eval(const EvalOptions& options);
+
+// The summary of per-clip results (exposed for tests).
+EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std::string>& methods);
+
+}  // namespace likeness::eval

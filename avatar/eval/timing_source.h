@@ -1,0 +1,43 @@
+#pragma once
+// Where a clip's phone timing comes from. The evaluation's speech path is the recorded audio
+// through the speech aligner with the align file's words as transcript (aligner_timing.h);
+// the corpus timing (corpus_timing.h) is the diagnostic without an aligner. A source is made
+// once per worker thread (an aligner holds a decoder that one thread at a time may use).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "avatar/eval/eval_data.h"
+#include "avatar/speech/phone_timing.h"
+
+namespace likeness::eval {
+
+struct WordSpan {
+  std::string word;
+  double start = 0.0, end = 0.0;  // seconds
+};
+
+struct ClipSpeech {
+  speech::PhoneTiming timing;
+  std::vector<WordSpan> words;  // the source's own word times (empty: it has none to compare)
+  double audio_seconds = 0.0;   // length of the audio aligned (0: no audio was read)
+  double seconds = 0.0;         // wall time from audio samples to the timing
+  std::vector<std::string> warnings;
+};
+
+class TimingSource {
+ public:
+  virtual ~TimingSource() = default;
+  // Throws likeness::Error naming the clip and the cause (unreadable audio, a transcript that
+  // does not fit, an unknown word): the clip is skipped with that reason.
+  virtual ClipSpeech timing(const EvalClip& clip, double track_seconds) = 0;
+};
+
+using TimingSourceFactory = std::function<std::unique_ptr<TimingSource>()>;
+
+// The corpus timing; loads the lexicon (festlex-cmu) once for all threads. Throws
+// likeness::Error when the lexicon is missing.
+TimingSourceFactory corpus_timing_factory();
+
+}  // namespace likeness::eval
