@@ -1,0 +1,161 @@
+#include "avatar/speech/sphinx_decoder.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+
+#include "avatar/common/error.h"
+
+extern "C" {
+#include <pocketsphinx.h>
+#include <sphinxbase/err.h>
+#include <sphinxbase/fsg_model.h>
+}
+
+namespace likeness::speech {
+namespace {
+
+thread_local std::string t_last_error;
+
+// sphinxbase's logger is process-wide: this one keeps ERROR and FATAL text (per thread, for
+// the exception that follows) and drops the rest.
+void log_callback(void*, err_lvl_t level, const char* format, ...) {
+  if (level != ERR_ERROR && level != ERR_FATAL) return;
+  char text[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  std::string line = text;
+  while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
+  if (!line.empty()) t_last_error = line;
+}
+
+void quiet_sphinx_log() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    err_set_callback(log_callback, nullptr);
+    err_set_logfp(nullptr);  // cmd_ln prints the whole configuration to the log file otherwise
+  });
+}
+
+std::string with_sphinx_cause(const std::string& what) {
+  return t_last_error.empty() ? what : what + " (PocketSphinx: " + t_last_error + ")";
+}
+
+void require_file(const std::filesystem::path& p, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec))
+    throw Error("PocketSphinx " + std::string(what) + " '" + p.string() + "' not found (Debian package pocketsphinx-en-us)");
+}
+
+}  // namespace
+
+std::string last_sphinx_error() { return t_last_error; }
+
+SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
+  quiet_sphinx_log();
+  // Checked here: for some broken model files sphinxbase calls exit() (E_FATAL), which no
+  // caller could catch, so the cheap checks come first.
+  require_file(paths.acoustic_model / "mdef", "acoustic model");
+  require_file(paths.acoustic_model / "means", "acoustic model");
+  require_file(paths.dictionary, "dictionary");
+  if (!paths.language_model.empty()) require_file(paths.language_model, "language model");
+  t_last_error.clear();
+  const std::string hmm = paths.acoustic_model.string(), dict = paths.dictionary.string(),
+                    lm = paths.language_model.string();
+  // -remove_silence no: the voice-activity filter drops frames and shifts every time that
+  // follows a removed stretch (seen: word times 0.6-0.8 s early on GRID).
+  cmd_ln_t* config = paths.language_model.empty()
+                         ? cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
+                                       "-remove_silence", "no", "-samprate", "16000", nullptr)
+                         : cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(), "-lm",
+                                       lm.c_str(), "-remove_silence", "no", "-samprate", "16000", nullptr);
+  if (!config) throw Error(with_sphinx_cause("PocketSphinx rejected its configuration"));
+  ps_ = ps_init(config);
+  cmd_ln_free_r(config);  // the decoder holds its own reference
+  if (!ps_) throw Error(with_sphinx_cause("PocketSphinx could not load the models in '" + hmm + "'"));
+  // With -lm the decoder starts with its language-model search selected; its name is kept.
+  if (!paths.language_model.empty()) {
+    const char* name = ps_get_search(ps_);
+    if (name) language_model_search_ = name;
+  }
+}
+
+SphinxDecoder::~SphinxDecoder() {
+  if (ps_) ps_free(ps_);
+}
+
+std::optional<std::vector<std::string>> SphinxDecoder::pronunciation(const std::string& word) const {
+  char* phones = ps_lookup_word(ps_, word.c_str());
+  if (!phones) return std::nullopt;
+  std::istringstream in(phones);
+  std::free(phones);
+  std::vector<std::string> out;
+  std::string p;
+  while (in >> p) out.push_back(p);
+  return out;
+}
+
+void SphinxDecoder::add_word(const std::string& word, const std::vector<std::string>& phones) {
+  std::string joined;
+  for (const auto& p : phones) joined += (joined.empty() ? "" : " ") + p;
+  t_last_error.clear();
+  if (phones.empty() || ps_add_word(ps_, word.c_str(), joined.c_str(), TRUE) < 0)
+    throw Error(with_sphinx_cause("PocketSphinx refused the word '" + word + "' pronounced '" + joined + "'"));
+}
+
+std::optional<SphinxResult> SphinxDecoder::recognise(std::span<const int16_t> samples) {
+  if (language_model_search_.empty()) throw Error("this PocketSphinx decoder was built without a language model");
+  if (ps_set_search(ps_, language_model_search_.c_str()) < 0) throw Error(with_sphinx_cause("PocketSphinx has no language-model search"));
+  return decode(samples);
+}
+
+std::optional<SphinxResult> SphinxDecoder::align(const LinearGrammar& grammar, std::span<const int16_t> samples) {
+  if (grammar.words.empty()) throw Error("forced alignment needs at least one word");
+  t_last_error.clear();
+  cmd_ln_t* config = ps_get_config(ps_);
+  const auto lw = static_cast<float32>(cmd_ln_float32_r(config, "-lw"));
+  const auto n = static_cast<int32>(grammar.words.size());
+  fsg_model_t* fsg = fsg_model_init("align", ps_get_logmath(ps_), lw, n + 1);
+  fsg->start_state = 0;
+  fsg->final_state = n;
+  for (int32 k = 0; k < n; ++k) {
+    const int32 wid = fsg_model_word_add(fsg, grammar.words[static_cast<size_t>(k)].c_str());
+    fsg_model_trans_add(fsg, k, k + 1, 0, wid);  // probability 1: the transcript is certain
+  }
+  // A grammar with silence words of its own gets none added by PocketSphinx.
+  for (const auto& f : grammar.fillers) {
+    if (f.state < 0 || f.state > n) throw Error("filler loop at state " + std::to_string(f.state) + " outside the grammar");
+    fsg_model_add_silence(fsg, f.word.c_str(), f.state, static_cast<float32>(f.probability));
+  }
+  const int rc = ps_set_fsg(ps_, "align", fsg);
+  fsg_model_free(fsg);  // the search keeps its own reference
+  if (rc < 0) throw Error(with_sphinx_cause("PocketSphinx could not build the alignment grammar"));
+  if (ps_set_search(ps_, "align") < 0) throw Error(with_sphinx_cause("PocketSphinx could not select the alignment grammar"));
+  return decode(samples);
+}
+
+std::optional<SphinxResult> SphinxDecoder::decode(std::span<const int16_t> samples) {
+  if (ps_start_utt(ps_) < 0) throw Error(with_sphinx_cause("PocketSphinx could not start an utterance"));
+  const int frames = ps_process_raw(ps_, samples.data(), samples.size(), FALSE, TRUE);
+  if (ps_end_utt(ps_) < 0 || frames < 0) throw Error(with_sphinx_cause("PocketSphinx failed while decoding"));
+  int32 score = 0;
+  const char* hyp = ps_get_hyp(ps_, &score);
+  if (!hyp) return std::nullopt;
+  SphinxResult result;
+  result.hypothesis = hyp;
+  result.frames = ps_get_n_frames(ps_);
+  for (ps_seg_t* seg = ps_seg_iter(ps_); seg; seg = ps_seg_next(seg)) {
+    SphinxSegment s;
+    s.word = ps_seg_word(seg);
+    ps_seg_frames(seg, &s.first_frame, &s.last_frame);
+    int32 lscr = 0, lback = 0;
+    ps_seg_prob(seg, &s.acoustic_score, &lscr, &lback);
+    result.segments.push_back(std::move(s));
+  }
+  return result;
+}
+
+}  // namespace likeness::speech
