@@ -34,6 +34,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(avatar)
+add_subdirectory(calib)
 add_subdirectory(kiosk)
 
 if(LIKENESS_BUILD_TESTS)
