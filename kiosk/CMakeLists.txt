@@ -7,6 +7,15 @@ target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avata
 add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp cli/cmd_plot.cpp)
 target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# likeness calib (calib/): projector calibration for the engraved glass face.
+target_sources(likeness PRIVATE cli/cmd_calib.cpp)
+target_link_libraries(likeness PRIVATE calib)
+# likeness eval (avatar/eval): synthesized motion against the real video of the same sentence.
+target_sources(likeness PRIVATE cli/cmd_eval.cpp)
+target_link_libraries(likeness PRIVATE avatar_eval)
+# likeness synth: text (eSpeak NG) or recorded speech (PocketSphinx) to a motion track.
+target_sources(likeness PRIVATE cli/cmd_synth.cpp)
+target_link_libraries(likeness PRIVATE avatar_speech_espeak avatar_speech_sphinx avatar_audio)
 # likeness build (avatar/photo); it finds the bundled default photo in the source tree.
 target_sources(likeness PRIVATE cli/cmd_build.cpp)
 target_link_libraries(likeness PRIVATE avatar_photo)

@@ -11,3 +11,5 @@ void add_train_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 
 }  // namespace likeness::cli
+void add_eval_command(CLI::App& app);
+void add_synth_command(CLI::App& app);

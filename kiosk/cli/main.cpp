@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   likeness::cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
+  likeness::cli::add_eval_command(app);
+  likeness::cli::add_synth_command(app);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
