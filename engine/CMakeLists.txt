@@ -12,6 +12,13 @@ add_library(engine
   motion_pass.cpp
   face_bounds.cpp
   face_renderer.cpp
-  offscreen_presenter.cpp)
+  offscreen_presenter.cpp
+  # the avatar's frame (docs/architecture.md, "The avatar's frame")
+  mesh_pipeline.cpp
+  photo_framing.cpp
+  eyeball_pass.cpp
+  mouth_pass.cpp
+  composite_pass.cpp
+  avatar_renderer.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm likeness_shaders PRIVATE Eigen3::Eigen likeness_warnings)

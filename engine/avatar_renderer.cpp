@@ -1,0 +1,315 @@
+#include "engine/avatar_renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "engine/context.h"
+#include "engine/frames.h"
+#include "engine/mesh_pipeline.h"
+#include "engine/vk_check.h"
+#include "shaders/face_frag.spv.h"
+#include "shaders/face_vert.spv.h"
+#include "shared/face_params.h"
+
+namespace likeness::engine {
+
+namespace {
+
+const MotionModelData& checked_model(const AvatarDesc& desc) {
+  if (!desc.model) throw std::invalid_argument("the avatar has no motion model (face surface)");
+  validate_motion_model(*desc.model);
+  return *desc.model;
+}
+
+void check_face_mesh(const FaceMeshData& mesh, const MotionModelData& model) {
+  if (mesh.uvs.size() != size_t(model.vertex_count) * 2)
+    throw std::invalid_argument("face mesh has " + std::to_string(mesh.uvs.size() / 2) + " texture coordinates for " +
+                                std::to_string(model.vertex_count) + " vertices");
+  if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
+    throw std::invalid_argument("face mesh index count " + std::to_string(mesh.indices.size()) +
+                                " is not a positive multiple of 3");
+  for (size_t i = 0; i < mesh.indices.size(); ++i)
+    if (mesh.indices[i] >= model.vertex_count)
+      throw std::invalid_argument("face mesh index " + std::to_string(mesh.indices[i]) + " at position " +
+                                  std::to_string(i) + " is out of range (" + std::to_string(model.vertex_count) +
+                                  " vertices)");
+}
+
+void check_texture(const TextureView& texture, uint32_t max_side, const std::string& what) {
+  if (texture.width == 0 || texture.height == 0) throw std::invalid_argument(what + " is empty");
+  if (texture.width > max_side || texture.height > max_side)
+    throw std::invalid_argument(what + " is " + std::to_string(texture.width) + "x" + std::to_string(texture.height) +
+                                "; this device takes at most " + std::to_string(max_side) +
+                                " per side (scale the image down)");
+  if (texture.rgba.size() != size_t(texture.width) * texture.height * 4)
+    throw std::invalid_argument(what + " has " + std::to_string(texture.rgba.size()) + " bytes for " +
+                                std::to_string(texture.width) + "x" + std::to_string(texture.height) +
+                                " RGBA pixels");
+}
+
+}  // namespace
+
+AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const RenderSettings& settings)
+    : context_(context),
+      settings_(settings),
+      framing_(desc.framing),
+      samples_(pick_sample_count(settings.samples, context.info().color_depth_sample_counts)),
+      uploader_(context),
+      motion_(context, uploader_, checked_model(desc)),
+      bounds_(*desc.model),
+      eyes_(context, uploader_, desc.eyes, samples_, kColorFormat, kDepthFormat),
+      mouth_(context, uploader_, desc.mouth, *desc.model, motion_.deformed_positions(), samples_, kColorFormat,
+             kDepthFormat),
+      composite_(context, uploader_, desc.background.width, desc.background.height, desc.background.rgba,
+                 kColorFormat) {
+  check_face_mesh(desc.mesh, *desc.model);
+  check_texture(desc.face_texture, context.limits().maxImageDimension2D, "face texture");
+  (void)frame_camera(framing_, {1, 1});  // validates the framing before anything else is built
+
+  if (eyes_.eye_count() > 0) {
+    extra_lo_ = eyes_.lo(), extra_hi_ = eyes_.hi();
+    has_extra_ = true;
+  }
+  if (!mouth_.empty()) {
+    extra_lo_ = has_extra_ ? glm::min(extra_lo_, mouth_.lo()) : mouth_.lo();
+    extra_hi_ = has_extra_ ? glm::max(extra_hi_, mouth_.hi()) : mouth_.hi();
+    has_extra_ = true;
+  }
+
+  uvs_ = uploader_.make_buffer(std::as_bytes(std::span(desc.mesh.uvs)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "avatar_face_uvs");
+  indices_ = uploader_.make_buffer(std::as_bytes(std::span(desc.mesh.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                   "avatar_face_indices");
+  index_count_ = static_cast<uint32_t>(desc.mesh.indices.size());
+  albedo_ = uploader_.make_texture_rgba8(desc.face_texture.width, desc.face_texture.height, desc.face_texture.rgba,
+                                         "avatar_face_albedo");
+  sampler_ = make_linear_sampler(context, "avatar_face_sampler");
+  create_face_pipeline();
+  create_targets(settings.width, settings.height);
+  composite_.bind_layer(layer_, nullptr);
+}
+
+void AvatarRenderer::create_face_pipeline() {
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  face_descriptors_ = make_single_descriptor_set(context_, {&binding, 1}, "avatar_face");
+  VkDescriptorImageInfo image_info{sampler_, albedo_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = face_descriptors_.set;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image_info;
+  vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+
+  face_layout_ = make_pipeline_layout(context_, face_descriptors_.layout,
+                                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                                      sizeof(gpu::FaceParams), "avatar_face_pipeline_layout");
+  const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_face_vert, "face_vert");
+  const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
+  const std::array<VkVertexInputBindingDescription, 2> bindings{{
+      {0, 16, VK_VERTEX_INPUT_RATE_VERTEX},  // deformed positions (compute output)
+      {1, 8, VK_VERTEX_INPUT_RATE_VERTEX},   // texture coordinates
+  }};
+  const std::array<VkVertexInputAttributeDescription, 2> attributes{{
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {1, 1, VK_FORMAT_R32G32_SFLOAT, 0},
+  }};
+  MeshPipelineDesc desc;
+  desc.vertex = vert;
+  desc.fragment = frag;
+  desc.layout = face_layout_;
+  desc.bindings = bindings;
+  desc.attributes = attributes;
+  desc.samples = samples_;
+  desc.color_format = kColorFormat;
+  desc.depth_format = kDepthFormat;
+  face_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_pipeline");
+}
+
+void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
+  if (width == 0 || height == 0 || width > context_.limits().maxImageDimension2D ||
+      height > context_.limits().maxImageDimension2D)
+    throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " is outside what the device supports");
+  const VkImageUsageFlags attachment = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  layer_ = Image(context_,
+                 {width, height, kColorFormat, attachment | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT},
+                 "avatar_face_layer");
+  output_ = Image(context_,
+                  {width, height, kColorFormat,
+                   attachment | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
+                   VK_IMAGE_ASPECT_COLOR_BIT},
+                  "avatar_output");
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    color_msaa_ = Image(context_,
+                        {width, height, kColorFormat, attachment | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_,
+                         VK_IMAGE_ASPECT_COLOR_BIT},
+                        "avatar_color_msaa");
+  depth_ = Image(context_,
+                 {width, height, kDepthFormat,
+                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_,
+                  VK_IMAGE_ASPECT_DEPTH_BIT},
+                 "avatar_depth");
+  camera_ = frame_camera(framing_, {width, height});
+}
+
+void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) {
+  if (width == output_.desc().width && height == output_.desc().height) return;
+  frames.retire(std::move(layer_));
+  frames.retire(std::move(output_));
+  frames.retire(std::move(color_msaa_));
+  frames.retire(std::move(depth_));
+  create_targets(width, height);
+  composite_.bind_layer(layer_, &frames);
+}
+
+VkRect2D AvatarRenderer::layer_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const {
+  // The face's box plus the eyes' and mouth's, grown by the largest distance any vertex can move
+  // for these weights (the mouth's vertices move by at most max_weight times that).
+  const uint32_t modes = motion_.mode_count();
+  float grow = 0.0f;
+  for (size_t k = 0; k < mode_weights.size() && k < modes; ++k)
+    grow += std::abs(mode_weights[k]) * bounds_.max_field_length(uint32_t(k));
+  for (size_t b = 0; b < blend_weights.size() && b < motion_.blend_shape_count(); ++b)
+    grow += std::abs(blend_weights[b]) * bounds_.max_field_length(uint32_t(modes + b));
+  glm::vec3 lo = bounds_.lo() - glm::vec3(grow), hi = bounds_.hi() + glm::vec3(grow);
+  if (has_extra_) {
+    const float carried = grow * std::max(1.0f, mouth_.max_weight());
+    lo = glm::min(lo, extra_lo_ - glm::vec3(carried));
+    hi = glm::max(hi, extra_hi_ + glm::vec3(carried));
+  }
+  const VkExtent2D extent = output_.extent();
+  const glm::mat4& m = camera_.clip_from_model;
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+    const glm::vec4 clip = m * glm::vec4(p, 1.0f);  // orthographic: w = 1
+    const float sx = (clip.x * 0.5f + 0.5f) * float(extent.width);
+    const float sy = (clip.y * 0.5f + 0.5f) * float(extent.height);
+    x0 = std::min(x0, sx), x1 = std::max(x1, sx), y0 = std::min(y0, sy), y1 = std::max(y1, sy);
+  }
+  const float margin = 2.0f;  // MSAA edge samples
+  const auto clamp_to = [](float v, uint32_t size) { return static_cast<int32_t>(std::clamp(v, 0.0f, float(size))); };
+  const int32_t left = clamp_to(std::floor(x0) - margin, extent.width);
+  const int32_t top = clamp_to(std::floor(y0) - margin, extent.height);
+  const int32_t right = clamp_to(std::ceil(x1) + margin, extent.width);
+  const int32_t bottom = clamp_to(std::ceil(y1) + margin, extent.height);
+  if (right <= left || bottom <= top) return {{0, 0}, {0, 0}};
+  return {{left, top}, {uint32_t(right - left), uint32_t(bottom - top)}};
+}
+
+void AvatarRenderer::record_face(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_pipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_layout_, 0, 1, &face_descriptors_.set, 0,
+                          nullptr);
+  const gpu::FaceParams params{camera_.clip_from_model, input.light};
+  vkCmdPushConstants(cmd, face_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
+                     &params);
+  const std::array<VkBuffer, 2> buffers{motion_.deformed_positions(), uvs_.get()};
+  const std::array<VkDeviceSize, 2> offsets{0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, buffers.data(), offsets.data());
+  vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+}
+
+void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
+  const VkBuffer deformed = motion_.deformed_positions();
+  // The mouth pass reads the deformed positions in its vertex shader (not as vertex input, which
+  // MotionPass's own barriers cover): order last frame's reads before this frame's dispatch, and
+  // this dispatch before this frame's reads.
+  if (!mouth_.empty())
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_NONE,
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  motion_.record(cmd, input.mode_weights, input.blend_weights);
+  if (!mouth_.empty())
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+
+  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
+  const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkAccessFlags2 color_write = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  const VkPipelineStageFlags2 depth_stages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  // Previous contents are discarded (UNDEFINED); the source stages order this frame's writes
+  // after the previous frame's composite read of the layer and the presenter's copy of the output.
+  transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | color_out,
+                   VK_ACCESS_2_NONE, color_out, color_write);
+  if (msaa)
+    transition_image(cmd, color_msaa_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out, VK_ACCESS_2_NONE, color_out, color_write);
+  transition_image(cmd, depth_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_stages, VK_ACCESS_2_NONE, depth_stages,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+  const VkExtent2D extent = output_.extent();
+  const VkRect2D area = layer_rect(input.mode_weights, input.blend_weights);
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  if (area.extent.width > 0 && area.extent.height > 0) {
+    // Eyeballs, mouth interior and face share one depth buffer: what the face covers hides them.
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = msaa ? color_msaa_.view() : layer_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // coverage 0: the photo shows
+    if (msaa) {
+      color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+      color.resolveImageView = layer_.view();
+      color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = area;
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &area);
+    eyes_.record(cmd, camera_.clip_from_model, input.gaze);
+    mouth_.record(cmd, camera_.clip_from_model);
+    record_face(cmd, input);
+    vkCmdEndRendering(cmd);
+  }
+  transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, color_write,
+                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+
+  // Composite: every output pixel written once, single-sampled.
+  transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                   VK_ACCESS_2_NONE, color_out, color_write);
+  VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  out.imageView = output_.view();
+  out.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  out.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  out.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &out;
+  vkCmdBeginRendering(cmd, &rendering);
+  const VkRect2D whole{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &whole);
+  gpu::CompositeParams params;
+  params.uv_from_ndc = composite_.has_photo() ? camera_.photo_uv_from_ndc : glm::vec4(0.0f, 0.0f, -1.0f, -1.0f);
+  params.layer_rect = {float(area.offset.x), float(area.offset.y), float(area.offset.x) + float(area.extent.width),
+                       float(area.offset.y) + float(area.extent.height)};
+  params.border = settings_.clear_color;
+  composite_.record(cmd, params);
+  vkCmdEndRendering(cmd);
+}
+
+}  // namespace likeness::engine

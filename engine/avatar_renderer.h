@@ -1,0 +1,100 @@
+#pragma once
+// The avatar's frame: motion-model compute pass (modes + blink blend shape) -> eyeball pass
+// (gaze) -> mouth-interior pass -> face pass, all in one MSAA rendering with a shared depth
+// buffer inside the avatar's conservative screen rectangle, resolved into a face layer -> the
+// composite of that layer over the photograph at the output's resolution. Recorded into one
+// command buffer per frame; inputs are plain arrays, so engine/ stays free of the avatar's
+// file formats.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "engine/composite_pass.h"
+#include "engine/eyeball_pass.h"
+#include "engine/face_bounds.h"
+#include "engine/face_renderer.h"
+#include "engine/motion_model_data.h"
+#include "engine/motion_pass.h"
+#include "engine/mouth_pass.h"
+#include "engine/photo_framing.h"
+#include "engine/upload.h"
+
+namespace likeness::engine {
+
+class Context;
+class FrameRing;
+
+struct AvatarDesc {
+  const MotionModelData* model = nullptr;  // the face surface and its fields (modes, then blink)
+  FaceMeshData mesh;                       // uvs into face_texture, triangles (eyes and mouth cut open)
+  TextureView face_texture;
+  std::vector<EyeballDesc> eyes;           // usually two; none is allowed (eyes stay holes)
+  MouthGeometry mouth;                     // may be empty (no interior)
+  TextureView background;                  // the photo; empty: the border colour
+  PhotoFraming framing;                    // where the photo lies in model space
+};
+
+struct AvatarFrameInput {
+  std::span<const float> mode_weights;   // alpha_k,t
+  std::span<const float> blend_weights;  // blink etc.
+  Gaze gaze;
+  glm::vec4 light{0.3f, 0.4f, 1.0f, 0.0f};  // face shading as FaceFrameInput::light (w = 0: unlit)
+};
+
+class AvatarRenderer {
+ public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D16_UNORM;
+
+  // Throws std::invalid_argument for inconsistent inputs (mesh vs. model, textures, eyes, mouth,
+  // framing, output size), naming what is wrong. settings.clear_color is the border colour.
+  AvatarRenderer(Context& context, const AvatarDesc& desc, const RenderSettings& settings);
+
+  // Records the whole frame into `cmd`. Leaves output() in COLOR_ATTACHMENT_OPTIMAL, written at
+  // the COLOR_ATTACHMENT_OUTPUT stage (what Presenter::record_handoff expects).
+  void record(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
+
+  // New output size; the old targets are retired to `frames` (they may still be in flight).
+  void resize(uint32_t width, uint32_t height, FrameRing& frames);
+
+  const Image& output() const { return output_; }
+  VkExtent2D extent() const { return output_.extent(); }
+  VkSampleCountFlagBits samples() const { return samples_; }
+  const MotionPass& motion() const { return motion_; }
+  FrameCamera camera() const { return camera_; }
+  // The pixel rectangle the MSAA passes cover for these weights (conservative: every face, eye
+  // and mouth vertex lies inside it). Zero-sized when the avatar is off screen.
+  VkRect2D layer_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const;
+
+ private:
+  void create_targets(uint32_t width, uint32_t height);
+  void create_face_pipeline();
+  void record_face(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
+
+  Context& context_;
+  RenderSettings settings_;
+  PhotoFraming framing_;
+  VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+  Uploader uploader_;  // declared before the passes that upload through it
+  MotionPass motion_;
+  FaceBounds bounds_;
+  EyeballPass eyes_;
+  MouthPass mouth_;
+  CompositePass composite_;
+  glm::vec3 extra_lo_{0.0f}, extra_hi_{0.0f};  // eyes and mouth, for layer_rect
+  bool has_extra_ = false;
+  Buffer uvs_, indices_;
+  uint32_t index_count_ = 0;
+  Image albedo_;
+  UniqueSampler sampler_;
+  SingleDescriptorSet face_descriptors_;
+  UniquePipelineLayout face_layout_;
+  UniquePipeline face_pipeline_;
+  Image color_msaa_, depth_, layer_, output_;
+  FrameCamera camera_;
+};
+
+}  // namespace likeness::engine

@@ -1,0 +1,109 @@
+#include "kiosk/app/avatar_scene.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "avatar/common/error.h"
+#include "engine/context.h"
+
+namespace likeness::app {
+
+AvatarScene::AvatarScene(engine::Context& context, const AvatarAssets& assets, const AvatarView& view)
+    : context_(context), face_(make_face_scene(assets.mesh, assets.basis)), view_(view) {
+  if (assets.basis)
+    for (uint32_t b = 0; b < assets.basis->blend_shape_count; ++b)
+      if (assets.basis->names[assets.basis->mode_count + b] == "blink") blink_index_ = b;
+  blend_weights_.assign(face_.model.blend_shape_count, 0.0f);
+
+  engine::AvatarDesc desc;
+  desc.model = &face_.model;
+  desc.mesh = face_.mesh;
+  desc.face_texture = {assets.face_texture.width, assets.face_texture.height, assets.face_texture.pixels};
+  for (const EyeballAsset& eye : assets.eyes)
+    desc.eyes.push_back({eye.centre, eye.radius, eye.texture.width, eye.texture.height, eye.texture.pixels});
+  desc.mouth = assets.mouth;
+  desc.background = {assets.background.width, assets.background.height, assets.background.pixels};
+  // The depth range holds the face, the eyeballs and the mouth interior.
+  float z_lo = face_.bounds_lo.z, z_hi = face_.bounds_hi.z;
+  for (const EyeballAsset& eye : assets.eyes) {
+    z_lo = std::min(z_lo, eye.centre.z - eye.radius);
+    z_hi = std::max(z_hi, eye.centre.z + eye.radius);
+  }
+  for (const engine::MouthVertex& v : assets.mouth.vertices) {
+    z_lo = std::min(z_lo, v.position.z);
+    z_hi = std::max(z_hi, v.position.z);
+  }
+  desc.framing = {assets.background_lo, assets.background_hi, z_lo, z_hi, view.fit};
+
+  engine::RenderSettings settings;
+  settings.width = view.width;
+  settings.height = view.height;
+  settings.samples = view.samples;
+  settings.clear_color = view.border;
+  try {
+    renderer_ = std::make_unique<engine::AvatarRenderer>(context, desc, settings);
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("avatar: ") + e.what());
+  }
+  frames_ = std::make_unique<engine::FrameRing>(context);
+  presenter_ = std::make_unique<engine::OffscreenPresenter>(context, *frames_, view.read_back);
+}
+
+AvatarScene::~AvatarScene() {
+  presenter_.reset();
+  frames_.reset();  // waits for this scene's frames in flight
+}
+
+engine::FrameContext AvatarScene::submit(const AvatarPose& pose) {
+  if (pose.alphas.size() > face_.model.mode_count)
+    throw Error(std::to_string(pose.alphas.size()) + " alphas given but the basis has " +
+                std::to_string(face_.model.mode_count) + " modes");
+  if (blink_index_) blend_weights_[*blink_index_] = std::clamp(pose.blink, 0.0f, 1.0f);
+  engine::AvatarFrameInput input;
+  input.mode_weights = pose.alphas;
+  input.blend_weights = blend_weights_;
+  input.gaze = {pose.gaze_yaw_degrees, pose.gaze_pitch_degrees};
+  input.light.w = view_.shading;
+  engine::FrameContext& frame = frames_->begin();
+  presenter_->begin_frame(frame);
+  renderer_->record(frame.cmd, input);
+  presenter_->record_handoff(frame, renderer_->output());
+  frames_->submit();
+  presenter_->end_frame(frame);
+  return frame;  // a copy: the slot's context is reused two frames on
+}
+
+RgbaImage AvatarScene::read(const engine::FrameContext& frame) {
+  engine::Pixels pixels = presenter_->read(frame);
+  RgbaImage image;
+  image.width = pixels.width;
+  image.height = pixels.height;
+  image.pixels = std::move(pixels.rgba);
+  return image;
+}
+
+RgbaImage AvatarScene::render_frame(const AvatarPose& pose) { return read(submit(pose)); }
+
+void AvatarScene::render_track(const synth::MotionTrack& track, const std::function<void(int, RgbaImage&&)>& sink) {
+  if (track.modes() > int(face_.model.mode_count))
+    throw Error("the motion track has " + std::to_string(track.modes()) + " modes but the basis has " +
+                std::to_string(face_.model.mode_count));
+  std::vector<float> alphas(size_t(track.modes()));
+  std::optional<engine::FrameContext> pending;
+  for (int i = 0; i < track.frames(); ++i) {
+    for (int k = 0; k < track.modes(); ++k) alphas[size_t(k)] = static_cast<float>(track.alphas(i, k));
+    AvatarPose pose;
+    pose.alphas = alphas;
+    pose.blink = static_cast<float>(track.blink[size_t(i)]);
+    pose.gaze_yaw_degrees = static_cast<float>(track.gaze[size_t(i)].yaw);
+    pose.gaze_pitch_degrees = static_cast<float>(track.gaze[size_t(i)].pitch);
+    const engine::FrameContext submitted = submit(pose);
+    // Frame i is queued; now read frame i - 1 (its slot is reused only when frame i + 1 begins).
+    if (pending) sink(i - 1, read(*pending));
+    pending = submitted;
+  }
+  if (pending) sink(track.frames() - 1, read(*pending));
+}
+
+}  // namespace likeness::app
