@@ -121,6 +121,35 @@ struct SpeechAligner::Impl {
     return s;
   }
 
+  // Per word: the forced phones' acoustic score against the free phone loop's over the same
+  // frames (the loop's segments counted by their overlap).
+  void judge_fit(const SphinxResult& forced, const std::vector<ExpectedPhone>& expected, const audio::Audio& a,
+                 SpeechAlignment& out) {
+    const auto free = aligner.phone_loop(options.phone_language_model, a.samples);
+    std::vector<double> forced_score(out.words.size(), 0.0), free_score(out.words.size(), 0.0);
+    std::vector<int> first(out.words.size(), -1), last(out.words.size(), -1);
+    size_t next = 0;
+    for (const auto& s : forced.segments) {
+      if (s.word.rfind(kPhoneWordPrefix, 0) != 0) continue;
+      const auto w = static_cast<size_t>(expected[next++].word);
+      forced_score[w] += s.acoustic_score;
+      if (first[w] < 0) first[w] = s.first_frame;
+      last[w] = s.last_frame;
+    }
+    if (!free) return;
+    double gap = 0, frames = 0;
+    for (size_t w = 0; w < out.words.size(); ++w) {
+      for (const auto& s : free->segments) {
+        const int overlap = std::min(s.last_frame, last[w]) - std::max(s.first_frame, first[w]) + 1;
+        if (overlap > 0) free_score[w] += s.acoustic_score * double(overlap) / double(s.last_frame - s.first_frame + 1);
+      }
+      out.words[w].score_gap = (free_score[w] - forced_score[w]) / double(last[w] - first[w] + 1);
+      gap += free_score[w] - forced_score[w];
+      frames += last[w] - first[w] + 1;
+    }
+    out.score_gap = frames > 0 ? gap / frames : 0.0;
+  }
+
   SpeechAlignment run(const audio::Audio& input, std::string_view transcript) {
     if (input.sample_rate <= 0) throw Error("speech alignment: audio without a sample rate");
     const audio::Audio a = audio::resample(input, kSphinxSampleRate);
@@ -182,14 +211,22 @@ struct SpeechAligner::Impl {
                   std::to_string(words.size()) + " words");
     const auto phone_pass = aligner.align(phone_grammar, a.samples);
     if (!phone_pass)
-      throw Error("speech alignment failed at the phone level for '" + out.transcript + "' (" +
-                  seconds_text(a.duration()) + " of audio)");
+      throw Error("speech alignment failed: the phones of '" + out.transcript + "' do not fit these " +
+                  seconds_text(a.duration()) + " of audio (is it the right transcript?)");
 
     TimedWords timed = timing_from_phone_segments(phone_pass->segments, expected, static_cast<int>(words.size()),
                                                   input.duration());
     out.timing = std::move(timed.timing);
     for (size_t k = 0; k < words.size(); ++k)
-      out.words.push_back({words[k], timed.word_spans[k].first, timed.word_spans[k].second});
+      out.words.push_back({words[k], timed.word_spans[k].first, timed.word_spans[k].second, 0.0});
+    judge_fit(*phone_pass, expected, a, out);
+    if (out.score_gap > options.max_score_gap) {
+      const auto worst = std::max_element(out.words.begin(), out.words.end(),
+                                          [](const WordTime& x, const WordTime& y) { return x.score_gap < y.score_gap; });
+      throw Error("speech alignment: the transcript '" + out.transcript + "' does not match the audio (its phones fit " +
+                  std::to_string(static_cast<int>(out.score_gap)) + " log units a frame worse than free phone decoding, limit " +
+                  std::to_string(static_cast<int>(options.max_score_gap)) + "; worst word '" + worst->word + "')");
+    }
 
     // Check + repair of the utterance's edges against the energy (speech_edges.h).
     const auto repairs = repair_edge_phones(out.timing, speech_extent(a));

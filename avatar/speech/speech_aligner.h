@@ -20,11 +20,21 @@ struct AlignerOptions {
   std::filesystem::path acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
   std::filesystem::path dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
   std::filesystem::path language_model = "/usr/share/pocketsphinx/model/en-us/en-us.lm.bin";
+  // Free phone decoding, the reference an alignment's acoustic score is judged against.
+  std::filesystem::path phone_language_model = "/usr/share/pocketsphinx/model/en-us/en-us-phone.lm.bin";
+  // An alignment whose speech frames fit their phones worse than free phone decoding by more
+  // than this (SpeechAlignment::score_gap) is refused as a transcript that does not match the
+  // audio. Measured on GRID s1 (docs/speech-alignment.md): right transcripts up to ~37, other
+  // clips' transcripts 47 and more. Infinity turns the check off.
+  double max_score_gap = 45.0;
 };
 
 struct WordTime {
   std::string word;  // lower case, as in the transcript
   double start = 0.0, end = 0.0;  // seconds
+  // How much worse the word's frames fit its phones than the best free phone sequence:
+  // (free - forced) acoustic log score per frame, in PocketSphinx's log units (0 = as good).
+  double score_gap = 0.0;
 };
 
 struct SpeechAlignment {
@@ -32,6 +42,7 @@ struct SpeechAlignment {
   std::vector<WordTime> words;    // in order, silences not listed
   std::string transcript;         // the words aligned (given, or recognised)
   std::vector<std::string> warnings;  // e.g. words spelled out by the fallback pronunciation
+  double score_gap = 0.0;  // the words' score_gap, weighted by their frames
 };
 
 class SpeechAligner {

@@ -44,6 +44,8 @@ std::string with_sphinx_cause(const std::string& what) {
   return t_last_error.empty() ? what : what + " (PocketSphinx: " + t_last_error + ")";
 }
 
+constexpr double kPhoneLoopBeam = 1e-20;
+
 void require_file(const std::filesystem::path& p, const char* what) {
   std::error_code ec;
   if (!std::filesystem::exists(p, ec))
@@ -67,11 +69,14 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
                     lm = paths.language_model.string();
   // -remove_silence no: the voice-activity filter drops frames and shifts every time that
   // follows a removed stretch (seen: word times 0.6-0.8 s early on GRID).
+  // -dither yes: digital silence (exact zeros, as eSpeak pads its audio) has no log spectrum;
+  // without dither no alignment of eSpeak's speech was found at all. A fixed seed keeps the
+  // results repeatable.
   cmd_ln_t* config = paths.language_model.empty()
                          ? cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
-                                       "-remove_silence", "no", "-samprate", "16000", nullptr)
+                                       "-remove_silence", "no", "-samprate", "16000", "-dither", "yes", "-seed", "1", nullptr)
                          : cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(), "-lm",
-                                       lm.c_str(), "-remove_silence", "no", "-samprate", "16000", nullptr);
+                                       lm.c_str(), "-remove_silence", "no", "-samprate", "16000", "-dither", "yes", "-seed", "1", nullptr);
   if (!config) throw Error(with_sphinx_cause("PocketSphinx rejected its configuration"));
   ps_ = ps_init(config);
   cmd_ln_free_r(config);  // the decoder holds its own reference
@@ -109,6 +114,31 @@ void SphinxDecoder::add_word(const std::string& word, const std::vector<std::str
 std::optional<SphinxResult> SphinxDecoder::recognise(std::span<const int16_t> samples) {
   if (language_model_search_.empty()) throw Error("this PocketSphinx decoder was built without a language model");
   if (ps_set_search(ps_, language_model_search_.c_str()) < 0) throw Error(with_sphinx_cause("PocketSphinx has no language-model search"));
+  return decode(samples);
+}
+
+std::optional<SphinxResult> SphinxDecoder::phone_loop(const std::filesystem::path& phone_lm,
+                                                     std::span<const int16_t> samples) {
+  t_last_error.clear();
+  if (!has_phone_loop_) {
+    require_file(phone_lm, "phone language model");
+    // The search reads these at its creation: context-independent phones and narrow beams make
+    // the loop cheap (context-dependent with the default beams it ran at 1/20 real time).
+    cmd_ln_t* config = ps_get_config(ps_);
+    const double beam = cmd_ln_float_r(config, "-beam"), pbeam = cmd_ln_float_r(config, "-pbeam");
+    const long ci = cmd_ln_int_r(config, "-allphone_ci");
+    cmd_ln_set_int_r(config, "-allphone_ci", 1);
+    cmd_ln_set_float_r(config, "-beam", kPhoneLoopBeam);
+    cmd_ln_set_float_r(config, "-pbeam", kPhoneLoopBeam);
+    const int rc = ps_set_allphone_file(ps_, "phones", phone_lm.c_str());
+    cmd_ln_set_float_r(config, "-beam", beam);
+    cmd_ln_set_float_r(config, "-pbeam", pbeam);
+    cmd_ln_set_int_r(config, "-allphone_ci", ci);
+    if (rc < 0)
+      throw Error(with_sphinx_cause("PocketSphinx could not load the phone language model '" + phone_lm.string() + "'"));
+    has_phone_loop_ = true;
+  }
+  if (ps_set_search(ps_, "phones") < 0) throw Error(with_sphinx_cause("PocketSphinx could not select the phone loop"));
   return decode(samples);
 }
 

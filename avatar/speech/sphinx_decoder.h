@@ -73,6 +73,10 @@ class SphinxDecoder {
 
   // Recognition with the language model; nullopt when nothing was recognised.
   std::optional<SphinxResult> recognise(std::span<const int16_t> samples_16k);
+  // Free phone decoding (a phone loop weighted by `phone_language_model`), the reference score
+  // for judging an alignment: nullopt when nothing was decoded.
+  std::optional<SphinxResult> phone_loop(const std::filesystem::path& phone_language_model,
+                                         std::span<const int16_t> samples_16k);
   // Viterbi decoding through the grammar; nullopt when no path reaches its end (the audio is too
   // short for it, or the beams lost it).
   std::optional<SphinxResult> align(const LinearGrammar& grammar, std::span<const int16_t> samples_16k);
@@ -81,6 +85,7 @@ class SphinxDecoder {
   std::optional<SphinxResult> decode(std::span<const int16_t> samples);
   ps_decoder_s* ps_ = nullptr;
   std::string language_model_search_;  // empty without a language model
+  bool has_phone_loop_ = false;
 };
 
 // The last PocketSphinx ERROR message logged on this thread ("" if none), for error reports.
