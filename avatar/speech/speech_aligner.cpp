@@ -188,8 +188,8 @@ struct SpeechAligner::Impl {
     for (int k = 0; k <= static_cast<int>(words.size()); ++k) word_grammar.fillers.push_back({k, kSphinxSilenceWord, kSilenceProbability});
     const auto word_pass = aligner.align(word_grammar, a.samples);
     if (!word_pass)
-      throw Error("speech alignment failed: no alignment of the transcript '" + out.transcript + "' fits these " +
-                  seconds_text(a.duration()) + " of audio (is it the right transcript?)");
+      throw Error("speech alignment: the transcript '" + out.transcript + "' does not fit these " +
+                  seconds_text(a.duration()) + " of audio: no alignment of its words was found (is it the right transcript?)");
 
     // The pronunciation each word was aligned with ("read(2)"), then pass 2 with its phones.
     std::vector<ExpectedPhone> expected;
@@ -211,8 +211,8 @@ struct SpeechAligner::Impl {
                   std::to_string(words.size()) + " words");
     const auto phone_pass = aligner.align(phone_grammar, a.samples);
     if (!phone_pass)
-      throw Error("speech alignment failed: the phones of '" + out.transcript + "' do not fit these " +
-                  seconds_text(a.duration()) + " of audio (is it the right transcript?)");
+      throw Error("speech alignment: the transcript '" + out.transcript + "' does not fit these " +
+                  seconds_text(a.duration()) + " of audio: no alignment of its phones was found (is it the right transcript?)");
 
     TimedWords timed = timing_from_phone_segments(phone_pass->segments, expected, static_cast<int>(words.size()),
                                                   input.duration());
@@ -223,7 +223,7 @@ struct SpeechAligner::Impl {
     if (out.score_gap > options.max_score_gap) {
       const auto worst = std::max_element(out.words.begin(), out.words.end(),
                                           [](const WordTime& x, const WordTime& y) { return x.score_gap < y.score_gap; });
-      throw Error("speech alignment: the transcript '" + out.transcript + "' does not match the audio (its phones fit " +
+      throw Error("speech alignment: the transcript '" + out.transcript + "' does not fit the audio (its phones fit " +
                   std::to_string(static_cast<int>(out.score_gap)) + " log units a frame worse than free phone decoding, limit " +
                   std::to_string(static_cast<int>(options.max_score_gap)) + "; worst word '" + worst->word + "')");
     }

@@ -1,5 +1,6 @@
 #include "avatar/speech/sphinx_decoder.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
@@ -69,14 +70,13 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
                     lm = paths.language_model.string();
   // -remove_silence no: the voice-activity filter drops frames and shifts every time that
   // follows a removed stretch (seen: word times 0.6-0.8 s early on GRID).
-  // -dither yes: digital silence (exact zeros, as eSpeak pads its audio) has no log spectrum;
-  // without dither no alignment of eSpeak's speech was found at all. A fixed seed keeps the
-  // results repeatable.
+  // No -dither: its random generator runs on across utterances, so the same audio aligned
+  // twice came out different; decode() adds a fixed dither of its own instead.
   cmd_ln_t* config = paths.language_model.empty()
                          ? cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
-                                       "-remove_silence", "no", "-samprate", "16000", "-dither", "yes", "-seed", "1", nullptr)
+                                       "-remove_silence", "no", "-samprate", "16000", nullptr)
                          : cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(), "-lm",
-                                       lm.c_str(), "-remove_silence", "no", "-samprate", "16000", "-dither", "yes", "-seed", "1", nullptr);
+                                       lm.c_str(), "-remove_silence", "no", "-samprate", "16000", nullptr);
   if (!config) throw Error(with_sphinx_cause("PocketSphinx rejected its configuration"));
   ps_ = ps_init(config);
   cmd_ln_free_r(config);  // the decoder holds its own reference
@@ -167,7 +167,19 @@ std::optional<SphinxResult> SphinxDecoder::align(const LinearGrammar& grammar, s
   return decode(samples);
 }
 
-std::optional<SphinxResult> SphinxDecoder::decode(std::span<const int16_t> samples) {
+std::optional<SphinxResult> SphinxDecoder::decode(std::span<const int16_t> input) {
+  // Digital silence (exact zeros, as eSpeak pads its audio) has no log spectrum: without dither
+  // no alignment of eSpeak's speech was found at all. The same +-1 sample noise every call
+  // keeps results repeatable.
+  std::vector<int16_t> samples(input.begin(), input.end());
+  uint32_t state = 0x9E3779B9u;
+  for (int16_t& s : samples) {
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    const int noise = static_cast<int>(state % 3) - 1;
+    s = static_cast<int16_t>(std::clamp(s + noise, -32768, 32767));
+  }
   if (ps_start_utt(ps_) < 0) throw Error(with_sphinx_cause("PocketSphinx could not start an utterance"));
   const int frames = ps_process_raw(ps_, samples.data(), samples.size(), FALSE, TRUE);
   if (ps_end_utt(ps_) < 0 || frames < 0) throw Error(with_sphinx_cause("PocketSphinx failed while decoding"));

@@ -8,3 +8,15 @@ add_executable(espeak_tests
 target_link_libraries(espeak_tests PRIVATE avatar_speech_espeak avatar_speech avatar_common GTest::gtest_main likeness_warnings)
 target_compile_definitions(espeak_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(espeak_tests LABELS unit cpu)
+
+# Recorded speech to phones (PocketSphinx): eSpeak's own speech as planted truth and bad input
+# (cpu: the models load in seconds, too slow for the sanitizer run), and GRID s1 clips (data).
+add_executable(speech_aligner_tests speech_aligner_test.cpp)
+target_link_libraries(speech_aligner_tests PRIVATE avatar_speech_sphinx avatar_speech_espeak avatar_speech avatar_audio GTest::gtest_main likeness_warnings)
+target_include_directories(speech_aligner_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(speech_aligner_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(speech_aligner_tests LABELS cpu)
+
+add_executable(sphinx_parts_tests sphinx_parts_test.cpp)
+target_link_libraries(sphinx_parts_tests PRIVATE avatar_speech_sphinx avatar_speech avatar_audio GTest::gtest_main likeness_warnings)
+likeness_discover_tests(sphinx_parts_tests LABELS unit cpu)

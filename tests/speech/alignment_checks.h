@@ -27,13 +27,17 @@ inline void expect_contract(const SpeechAlignment& a, double duration) {
     }
     EXPECT_TRUE(ph[k].phone == "SIL" || is_cmu_phone(ph[k].phone)) << ph[k].phone;
     EXPECT_TRUE(ph[k].stress >= 0 && ph[k].stress <= 2);
-    if (!is_vowel(ph[k].phone)) EXPECT_EQ(ph[k].stress, 0) << ph[k].phone;
+    if (!is_vowel(ph[k].phone)) {
+      EXPECT_EQ(ph[k].stress, 0) << ph[k].phone;
+    }
   }
   for (size_t k = 0; k < a.words.size(); ++k) {
     EXPECT_GE(a.words[k].start, 0.0);
     EXPECT_GT(a.words[k].end, a.words[k].start) << a.words[k].word;
     EXPECT_LE(a.words[k].end, duration);
-    if (k > 0) EXPECT_GE(a.words[k].start, a.words[k - 1].end - 1e-9) << a.words[k].word;
+    if (k > 0) {
+      EXPECT_GE(a.words[k].start, a.words[k - 1].end - 1e-9) << a.words[k].word;
+    }
   }
 }
 
