@@ -229,7 +229,7 @@ struct SpeechAligner::Impl {
     }
 
     // Check + repair of the utterance's edges against the energy (speech_edges.h).
-    const auto repairs = repair_edge_phones(out.timing, speech_extent(a));
+    const auto repairs = options.repair_edges ? repair_edge_phones(out.timing, speech_extent(a)) : std::vector<std::string>{};
     if (!repairs.empty()) {
       out.warnings.insert(out.warnings.end(), repairs.begin(), repairs.end());
       const auto speech = [](const TimedPhone& p) { return p.phone != kSilence; };

@@ -27,6 +27,9 @@ struct AlignerOptions {
   // audio. Measured on GRID s1 (docs/speech-alignment.md): right transcripts up to ~37, other
   // clips' transcripts 47 and more. Infinity turns the check off.
   double max_score_gap = 45.0;
+  // Check + repair of the utterance's first and last phone against the audio's energy
+  // (speech_edges.h). Off only to show what the decoder alone does.
+  bool repair_edges = true;
 };
 
 struct WordTime {

@@ -20,3 +20,10 @@ likeness_discover_tests(speech_aligner_tests LABELS cpu)
 add_executable(sphinx_parts_tests sphinx_parts_test.cpp)
 target_link_libraries(sphinx_parts_tests PRIVATE avatar_speech_sphinx avatar_speech avatar_audio GTest::gtest_main likeness_warnings)
 likeness_discover_tests(sphinx_parts_tests LABELS unit cpu)
+
+add_executable(speech_aligner_data_tests speech_aligner_grid_test.cpp)
+target_link_libraries(speech_aligner_data_tests PRIVATE avatar_speech_sphinx avatar_speech avatar_audio avatar_capture GTest::gtest_main likeness_warnings)
+target_include_directories(speech_aligner_data_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(speech_aligner_data_tests PRIVATE ${LIKENESS_TEST_DEFINES}
+  LIKENESS_GRID_S1_DIR="${PROJECT_SOURCE_DIR}/../shared/data/grid-s1")
+likeness_discover_tests(speech_aligner_data_tests LABELS cpu data)
