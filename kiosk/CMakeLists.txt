@@ -4,6 +4,12 @@ add_library(likeness_app app/scene.cpp app/avatar_scene.cpp app/prototype_avatar
 target_include_directories(likeness_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avatar_common avatar_synth PRIVATE likeness_warnings)
 
+# What the avatar says, from text or from a recording (app/utterance.h).
+add_library(likeness_utterance app/utterance.cpp)
+target_include_directories(likeness_utterance PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(likeness_utterance PUBLIC avatar_audio avatar_speech
+                      PRIVATE avatar_speech_espeak avatar_speech_sphinx likeness_warnings)
+
 add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp cli/cmd_plot.cpp)
 target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -15,7 +21,7 @@ target_sources(likeness PRIVATE cli/cmd_eval.cpp)
 target_link_libraries(likeness PRIVATE avatar_eval)
 # likeness synth: text (eSpeak NG) or recorded speech (PocketSphinx) to a motion track.
 target_sources(likeness PRIVATE cli/cmd_synth.cpp)
-target_link_libraries(likeness PRIVATE avatar_speech_espeak avatar_speech_sphinx avatar_audio)
+target_link_libraries(likeness PRIVATE likeness_utterance)
 # likeness build (avatar/photo); it finds the bundled default photo in the source tree.
 target_sources(likeness PRIVATE cli/cmd_build.cpp)
 target_link_libraries(likeness PRIVATE avatar_photo)

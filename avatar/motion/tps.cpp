@@ -46,6 +46,21 @@ Eigen::RowVectorXd ThinPlateSpline::operator()(const Eigen::RowVector2d& p) cons
   return out;
 }
 
+Eigen::Matrix<double, 2, Eigen::Dynamic> ThinPlateSpline::gradient(const Eigen::RowVector2d& p) const {
+  Eigen::Matrix<double, 2, Eigen::Dynamic> out(2, weights_.cols());
+  out.row(0) = affine_.row(1);
+  out.row(1) = affine_.row(2);
+  for (Eigen::Index i = 0; i < centres_.rows(); ++i) {
+    const Eigen::RowVector2d d = p - centres_.row(i);
+    const double r2 = d.squaredNorm();
+    if (r2 <= 0.0) continue;  // grad(r^2 log r) = d (log r^2 + 1) -> 0 at the centre
+    const double g = std::log(r2) + 1.0;
+    out.row(0) += g * d.x() * weights_.row(i);
+    out.row(1) += g * d.y() * weights_.row(i);
+  }
+  return out;
+}
+
 Eigen::MatrixXd ThinPlateSpline::evaluate(const Eigen::MatrixX2d& points) const {
   Eigen::MatrixXd out(points.rows(), weights_.cols());
   for (Eigen::Index i = 0; i < points.rows(); ++i) out.row(i) = (*this)(points.row(i));

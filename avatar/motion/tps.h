@@ -15,6 +15,9 @@ class ThinPlateSpline {
 
   Eigen::RowVectorXd operator()(const Eigen::RowVector2d& p) const;
   Eigen::MatrixXd evaluate(const Eigen::MatrixX2d& points) const;  // m x K
+  // The spatial derivative at p: 2 x K, row 0 d/dx, row 1 d/dy (for K = 2 the transposed
+  // Jacobian of the warp). Used to carry displacement fields through a warp (avatar/photo).
+  Eigen::Matrix<double, 2, Eigen::Dynamic> gradient(const Eigen::RowVector2d& p) const;
 
   const Eigen::MatrixXd& kernel_weights() const { return weights_; }  // n x K
   const Eigen::MatrixXd& affine() const { return affine_; }           // 3 x K: [a0; A^T]

@@ -8,8 +8,10 @@ namespace likeness::cli {
 void add_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_calib_command(CLI::App& app);
+void add_build_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
-
-}  // namespace likeness::cli
 void add_eval_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
+
+}  // namespace likeness::cli

@@ -13,11 +13,13 @@ int main(int argc, char** argv) {
   likeness::cli::add_info_command(app);
   likeness::cli::add_render_command(app);
   likeness::cli::add_train_command(app);
+  likeness::cli::add_calib_command(app);
+  likeness::cli::add_build_command(app);
   likeness::cli::add_plot_command(app);
-  try {
-    app.parse(argc, argv);
   likeness::cli::add_eval_command(app);
   likeness::cli::add_synth_command(app);
+  try {
+    app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
