@@ -41,16 +41,19 @@ Circle find_iris(const cv::Mat& grey, double min_radius, double max_radius, cons
       if (m < threshold) continue;
       // The gradient points to the brighter side; the centre lies the other way.
       const double ux = -dx / m, uy = -dy / m;
+      // Votes weigh by edge strength: the iris-sclera edge is the strongest in an eye; the
+      // pupil's weaker ring (and lashes, skin texture) must not outvote it.
+      const float vote = m / threshold;
       for (int r = 0; r < radii; ++r) {
         const double radius = min_radius + r * step;
         const double cx = x + ux * radius, cy = y + uy * radius;
         const int x0 = int(std::floor(cx)), y0 = int(std::floor(cy));
         if (x0 < 0 || y0 < 0 || x0 + 1 >= w || y0 + 1 >= h) continue;
         const float fx = float(cx - x0), fy = float(cy - y0);
-        cell(r, x0, y0) += (1 - fx) * (1 - fy);
-        cell(r, x0 + 1, y0) += fx * (1 - fy);
-        cell(r, x0, y0 + 1) += (1 - fx) * fy;
-        cell(r, x0 + 1, y0 + 1) += fx * fy;
+        cell(r, x0, y0) += vote * (1 - fx) * (1 - fy);
+        cell(r, x0 + 1, y0) += vote * fx * (1 - fy);
+        cell(r, x0, y0 + 1) += vote * (1 - fx) * fy;
+        cell(r, x0 + 1, y0 + 1) += vote * fx * fy;
       }
     }
   }

@@ -7,7 +7,8 @@
 // half a pixel, into an (x, y, r) accumulator with bilinear splatting. Votes at each r are
 // divided by the circumference, so a circle's score is the fraction of its edge that is seen,
 // and large circles do not win by length alone: the lids hide the iris's top and bottom, its
-// sides carry it. The peak is refined to sub-pixel by a weighted centroid in (x, y) and a
+// sides carry it. Votes weigh by gradient magnitude (in units of the edge threshold), so the
+// strong iris-sclera edge outvotes the pupil's ring and lashes. The peak is refined to sub-pixel by a weighted centroid in (x, y) and a
 // parabola in r.
 #include <opencv2/core/mat.hpp>
 
@@ -15,7 +16,7 @@ namespace likeness::photo {
 
 struct Circle {
   double x = 0, y = 0, radius = 0;  // pixels of the given image
-  double score = 0;                 // fraction of the circumference that voted (about)
+  double score = 0;                 // votes per unit of circumference, edge-strength weighted
 };
 
 // `grey`: CV_8UC1. `mask` (optional, CV_8UC1, same size): only edge pixels where it is non-zero
