@@ -1,0 +1,32 @@
+#pragma once
+// What the avatar is to say, as audio and timed phones: from text through eSpeak NG, or from a
+// recording through PocketSphinx alignment (with its transcript, or recognised first). The one
+// front door that `likeness synth` and `likeness say` share.
+#include <string>
+#include <vector>
+
+#include "avatar/audio/audio_file.h"
+#include "avatar/speech/phone_timing.h"
+
+namespace likeness::app {
+
+struct UtteranceRequest {
+  std::string text;        // spoken by eSpeak NG when not empty
+  std::string text_file;   // or read from this file
+  std::string audio;       // or a recording (WAV, FLAC, MP4, ...)
+  std::string transcript;  // what the recording says; empty: recognise it
+  std::string voice = "en-us";
+  int words_per_minute = 175;
+};
+
+struct Utterance {
+  audio::Audio audio;          // what is heard: eSpeak's 22050 Hz, or the recording at 16 kHz
+  speech::PhoneTiming timing;  // covers the audio
+  std::vector<std::string> warnings;
+};
+
+// Throws likeness::Error naming the cause: nothing given, text with nothing to say, too long,
+// an unreadable or silent recording, a transcript that does not fit it.
+Utterance make_utterance(const UtteranceRequest& request);
+
+}  // namespace likeness::app
