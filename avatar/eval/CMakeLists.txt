@@ -8,7 +8,8 @@ add_library(avatar_eval
   eval_data.cpp
   corpus_timing.cpp
   eval_run.cpp
-  eval_json.cpp)
+  eval_json.cpp
+  aligner_timing.cpp)
 target_link_libraries(avatar_eval
   PUBLIC avatar_train avatar_synth avatar_capture avatar_speech nlohmann_json::nlohmann_json
-  PRIVATE avatar_speech_espeak likeness_warnings)
+  PRIVATE avatar_speech_espeak avatar_speech_sphinx avatar_audio likeness_warnings)

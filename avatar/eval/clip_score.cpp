@@ -28,6 +28,17 @@ RealClip normalise_clip(const capture::ClipTrack& track, const Eigen::Matrix2Xd&
   return clip;
 }
 
+Eigen::MatrixXd project_onto_modes(const RealClip& real, const train::LandmarkModel& model) {
+  Eigen::MatrixXd alphas = Eigen::MatrixXd::Zero(real.frames(), model.modes.cols());
+  const Eigen::Matrix2Xd& rest = real.shapes[size_t(real.rest_frame)];
+  for (int f = 0; f < real.frames(); ++f) {
+    if (!real.usable[size_t(f)]) continue;
+    const Eigen::Matrix2Xd d = real.shapes[size_t(f)] - rest;
+    alphas.row(f) = (model.modes.transpose() * Eigen::Map<const Eigen::VectorXd>(d.data(), d.size())).transpose();
+  }
+  return alphas;
+}
+
 MethodScore score_method(const RealClip& real, const train::LandmarkModel& model, const Eigen::MatrixXd& alphas,
                          const std::vector<Segment>& bilabials, const ScoreOptions& options) {
   MethodScore score;
@@ -47,6 +58,7 @@ MethodScore score_method(const RealClip& real, const train::LandmarkModel& model
       score.mouth_points > 0 ? std::sqrt(score.mouth_squared_sum / double(score.mouth_points))
                              : std::numeric_limits<double>::quiet_NaN();
   score.aperture_r = pearson_r(predicted, truth);
+  score.aperture = predicted;
   if (const auto lag = best_lag_frames(predicted, truth, options.max_lag_frames)) score.lag_ms = *lag * 1000.0 / real.fps;
   for (const Segment& s : bilabials)
     if (const auto closed = closure_reached(predicted, truth, real.fps, s, options.closure_widen,

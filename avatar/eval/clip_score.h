@@ -39,6 +39,7 @@ struct MethodScore {
   std::optional<double> lag_ms;    // nullopt when undefined
   int bilabial_segments = 0, bilabial_closed = 0;  // segments with a usable window
   int frames_compared = 0;
+  std::vector<double> aperture;    // per compared frame, the prediction's inner-lip opening
 };
 
 struct ScoreOptions {
@@ -46,6 +47,10 @@ struct ScoreOptions {
   double closure_widen = 0.040; // s on each side of a p/b/m segment
   double closure_tolerance = 0.02;  // IOD
 };
+
+// The real frames' displacements from the rest projected onto the model's modes (frames x N;
+// lost frames zero): alpha_t as training computed it, but from this clip's first-frame rest.
+Eigen::MatrixXd project_onto_modes(const RealClip& real, const train::LandmarkModel& model);
 
 // Frames 0 .. min(real, predicted) - 1 are compared (frame f of alphas is time f / real.fps).
 MethodScore score_method(const RealClip& real, const train::LandmarkModel& model, const Eigen::MatrixXd& alphas,

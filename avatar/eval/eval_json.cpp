@@ -81,6 +81,33 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
                      {"text_seconds", c.text_seconds},
                      {"methods", methods},
                      {"notes", c.notes}});
+    if (options.series) {
+      // Per-frame series for plots and diagnosis (lost frames null).
+      json series = json::object();
+      json real = json::array();
+      for (double v : c.real_aperture) real.push_back(number(v));
+      series["real"] = real;
+      for (const auto& [name, m] : c.methods) {
+        json a = json::array();
+        for (double v : m.aperture) a.push_back(number(v));
+        series[name] = a;
+      }
+      json phones = json::array();
+      for (const auto& p : c.timing.phones) phones.push_back({p.phone, p.stress, p.start, p.end});
+      clips.back()["aperture_series"] = series;
+      json alpha_series = json::object();
+      for (const auto& [name, a] : c.alphas) {
+        json rows = json::array();
+        for (Eigen::Index f = 0; f < a.rows(); ++f) {
+          json row = json::array();
+          for (Eigen::Index k = 0; k < a.cols(); ++k) row.push_back(number(a(f, k)));
+          rows.push_back(row);
+        }
+        alpha_series[name] = rows;
+      }
+      clips.back()["alpha_series"] = alpha_series;
+      clips.back()["phone_timing"] = phones;
+    }
   }
   out["clips"] = clips;
   json skipped = json::array();

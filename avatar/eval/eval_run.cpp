@@ -98,6 +98,8 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   ClipSpeech speech = source.timing(clip, real.frames() / real.fps);
   out.notes.insert(out.notes.end(), speech.warnings.begin(), speech.warnings.end());
   out.phones = int(speech.timing.phones.size());
+  out.real_aperture = real.aperture;
+  out.timing = speech.timing;
   out.word_boundary_errors_ms = word_boundary_errors(clip, speech.words, out.notes);
   const std::vector<Segment> bilabials = bilabial_segments(speech.timing);
   out.bilabial_segments = int(bilabials.size());
@@ -108,6 +110,8 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   for (const std::string& method : options.methods) {
     if (method == "static") {
       alphas[method] = Eigen::MatrixXd::Zero(real.frames(), modes);
+    } else if (method == "oracle") {
+      alphas[method] = project_onto_modes(real, models.landmarks);
     } else if (method == "viseme") {
       alphas[method] = viseme_trajectory(*models.visemes, speech.timing, real.fps, real.frames());
     } else {
@@ -118,9 +122,10 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
     }
   }
   for (const auto& [method, a] : alphas) {
-    if (method != "static" && method != "viseme") out.synth_frames = int(a.rows());
+    if (method == "monophone" || method == "full") out.synth_frames = int(a.rows());
     out.methods[method] = score_method(real, models.landmarks, a, bilabials, options.score);
   }
+  if (options.series) out.alphas = alphas;
   if (out.synth_frames == 0) out.synth_frames = real.frames();
   if (std::abs(out.synth_frames - out.frames) > 1)
     out.notes.push_back("synthesized " + std::to_string(out.synth_frames) + " frames for a track of " +
@@ -212,7 +217,8 @@ EvalReport run_eval(const EvalOptions& options) {
   if (!options.timing) throw Error("eval: no timing source given");
   if (options.methods.empty()) throw Error("eval: no method to evaluate");
   for (const auto& m : options.methods)
-    if (!wants(all_methods(), m)) throw Error("eval: unknown method '" + m + "' (static, viseme, monophone, full)");
+    if (!wants(known_methods(), m))
+      throw Error("eval: unknown method '" + m + "' (static, viseme, monophone, full, oracle)");
   if (options.split != Split::kAll && options.dev_every < 2) throw Error("eval: dev_every must be at least 2");
   EvalReport report;
   report.timing_name = options.timing_name;

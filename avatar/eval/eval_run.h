@@ -9,7 +9,8 @@
 //   static     the rest shape, alpha = 0 throughout (what a photograph alone gives);
 //   viseme     one target per phone at phone centres, linear in between (viseme_baseline.h);
 //   monophone  MLPG from the monophone HMM set (hmm_monophone.txt);
-//   full       MLPG from the tied-state triphone set (hmm_tied.txt).
+//   full       MLPG from the tied-state triphone set (hmm_tied.txt);
+//   oracle     (on request) the real track projected onto the modes: the motion model's ceiling.
 // Nothing about one clip stops the run: a clip that cannot be read, tracked or aligned is
 // skipped with its reason. Expected failures of the run itself (no data folder, no model file,
 // no clip left to evaluate) throw likeness::Error.
@@ -27,8 +28,16 @@
 
 namespace likeness::eval {
 
+// The four methods of the contract, evaluated by default.
 inline const std::vector<std::string>& all_methods() {
   static const std::vector<std::string> methods{"static", "viseme", "monophone", "full"};
+  return methods;
+}
+// Plus a diagnostic on request: "oracle", the real track's own displacement from the rest
+// projected onto the N modes. It needs no speech and is the ceiling of any method that drives
+// this motion model: what it misses, the modes cannot express.
+inline const std::vector<std::string>& known_methods() {
+  static const std::vector<std::string> methods{"static", "viseme", "monophone", "full", "oracle"};
   return methods;
 }
 
@@ -50,6 +59,7 @@ struct EvalOptions {
   TimingSourceFactory timing;  // required
   std::string timing_name;     // what the report calls it ("aligner", "corpus")
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
+  bool series = false;         // keep per-frame apertures and the phone timing in the report
   ScoreOptions score;
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
@@ -67,6 +77,9 @@ struct ClipEval {
   double audio_seconds = 0.0, speech_seconds = 0.0;  // the speech path: timing + full synthesis
   double text_audio_seconds = 0.0, text_seconds = 0.0;  // the text path
   std::vector<std::string> notes;
+  std::vector<double> real_aperture;  // per frame, NaN where lost
+  speech::PhoneTiming timing;         // the phones the methods were driven by
+  std::map<std::string, Eigen::MatrixXd> alphas;  // per method, frames x N (kept with `series`)
 };
 
 struct MethodSummary {

@@ -1,0 +1,43 @@
+#include "avatar/eval/aligner_timing.h"
+
+#include <chrono>
+
+#include "avatar/audio/audio_file.h"
+#include "avatar/common/error.h"
+
+namespace likeness::eval {
+namespace {
+
+class AlignerTiming final : public TimingSource {
+ public:
+  explicit AlignerTiming(const speech::AlignerOptions& options) : aligner_(options) {}
+
+  ClipSpeech timing(const EvalClip& clip, double) override {
+    ClipSpeech out;
+    const audio::Audio audio = audio::load_audio(clip.video, 16000);
+    out.audio_seconds = audio.duration();
+    const auto start = std::chrono::steady_clock::now();
+    speech::SpeechAlignment alignment;
+    try {
+      alignment = aligner_.align(audio, clip.transcript());
+    } catch (const Error& e) {
+      throw Error("clip '" + clip.id + "': speech alignment failed: " + e.what());
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.timing = std::move(alignment.timing);
+    for (const auto& w : alignment.words) out.words.push_back({w.word, w.start, w.end});
+    out.warnings = std::move(alignment.warnings);
+    return out;
+  }
+
+ private:
+  speech::SpeechAligner aligner_;
+};
+
+}  // namespace
+
+TimingSourceFactory aligner_timing_factory(speech::AlignerOptions options) {
+  return [options] { return std::make_unique<AlignerTiming>(options); };
+}
+
+}  // namespace likeness::eval

@@ -1,0 +1,105 @@
+// likeness eval: synthesized motion against the real video of the same sentence, per clip and
+// summarised, into a JSON file (avatar/eval/eval_json.h; method and figures: docs/evaluation.md).
+#include <cstdio>
+#include <unistd.h>
+
+#include "avatar/common/error.h"
+#include "avatar/eval/aligner_timing.h"
+#include "avatar/eval/eval_json.h"
+#include "avatar/eval/eval_run.h"
+#include "kiosk/cli/commands.h"
+
+namespace likeness::cli {
+namespace {
+
+struct EvalCli {
+  eval::EvalOptions options;
+  std::filesystem::path json;
+  std::filesystem::path ids_file;
+  std::string split = "all";
+  std::string timing = "aligner";
+  bool no_text = false;
+};
+
+std::string figure(const std::optional<double>& v, const char* format) {
+  if (!v) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, format, *v);
+  return text;
+}
+
+void print_summary(const eval::EvalReport& report) {
+  const auto& s = report.summary;
+  std::printf("evaluated %zu clips (%zu skipped), timing: %s\n", report.clips.size(), report.skipped.size(),
+              report.timing_name.c_str());
+  std::printf("%-10s %15s %11s %17s %16s\n", "method", "mouth_rmse_iod", "aperture_r", "bilabial_closure",
+              "aperture_lag_ms");
+  for (const auto& name : report.methods) {
+    const auto it = s.methods.find(name);
+    if (it == s.methods.end()) continue;
+    const auto& m = it->second;
+    std::printf("%-10s %15s %11s %17s %16s\n", name.c_str(), figure(m.mouth_rmse_iod, "%.4f").c_str(),
+                figure(m.aperture_r, "%.3f").c_str(), figure(m.bilabial_closure, "%.3f").c_str(),
+                figure(m.aperture_lag_ms, "%.1f").c_str());
+  }
+  std::printf("word boundaries: median %s ms, p90 %s ms; speed (x real time): speech %s, text %s\n",
+              figure(s.align_word_median_ms, "%.1f").c_str(), figure(s.align_word_p90_ms, "%.1f").c_str(),
+              figure(s.speech_rtf, "%.1f").c_str(), figure(s.text_rtf, "%.1f").c_str());
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto cli = std::make_shared<EvalCli>();
+  auto& o = cli->options;
+  auto* cmd = app.add_subcommand("eval", "Compare synthesized motion with the real video (GRID layout), per clip, as JSON");
+  cmd->add_option("--data", o.data_dir, "Folder with video/<id>.mp4 and align/<id>.align")->required();
+  cmd->add_option("--model", o.model_dir, "Model folder: landmarks.txt, hmm_monophone.txt, hmm_tied.txt")->required();
+  cmd->add_option("--json", cli->json, "Result file to write (per-clip results and a summary)")->required();
+  cmd->add_option("--work", o.work_dir, "Track cache folder (WORK/tracks/<id>.track); default: eval-work beside the JSON");
+  cmd->add_option("--limit", o.limit, "Evaluate the first N selected clips")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--ids", cli->ids_file, "Only the clips listed in FILE (one id a line, or an hmm_log.txt's dev_clip lines)");
+  cmd->add_option("--split", cli->split, "all, or the hmm stage's dev / train split (every 10th tracked clip by id)")
+      ->capture_default_str()->check(CLI::IsMember({"all", "dev", "train"}));
+  cmd->add_option("--methods", o.methods, "Methods to compare")->delimiter(',')->capture_default_str()
+      ->check(CLI::IsMember(eval::known_methods()));
+  cmd->add_option("--timing", cli->timing,
+                  "Phone timing: aligner (the speech path: audio + transcript through PocketSphinx) or corpus "
+                  "(align-file word times, phones split evenly; a diagnostic)")
+      ->capture_default_str()->check(CLI::IsMember({"aligner", "corpus"}));
+  cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)");
+  cmd->add_flag("--no-text", cli->no_text, "Skip timing the text path (text_rtf)");
+  cmd->add_flag("--series", o.series, "Also write per-frame inner-lip apertures and each clip's phone timing");
+  cmd->footer("Example: likeness eval --data ../shared/data/grid-s1 --model avatar/models/grid-s1 --split dev "
+              "--json out/eval-dev.json");
+  cmd->callback([cli] {
+    auto& options = cli->options;
+    // Before any work: a run of the dev split takes minutes, and the file is written last.
+    const std::filesystem::path json_dir = cli->json.parent_path().empty() ? "." : cli->json.parent_path();
+    if (!std::filesystem::is_directory(json_dir))
+      throw Error("cannot write '" + cli->json.string() + "': folder '" + json_dir.string() + "' does not exist");
+    if (!cli->ids_file.empty()) options.ids = eval::load_id_list(cli->ids_file);
+    options.split = cli->split == "dev" ? eval::Split::kDev : cli->split == "train" ? eval::Split::kTrain : eval::Split::kAll;
+    if (options.work_dir.empty()) options.work_dir = json_dir / "eval-work";
+    options.text_path = !cli->no_text;
+    options.timing_name = cli->timing;
+    options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory();
+    options.log = [](const std::string& line) { std::fprintf(stderr, "[eval] %s\n", line.c_str()); };
+    const bool tty = ::isatty(2);
+    options.progress = [tty](const std::string& stage, size_t done, size_t total) {
+      if (total == 0) return;
+      if (tty) {
+        std::fprintf(stderr, "\r[%s] %zu/%zu", stage.c_str(), done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+      } else if (done == total || (done * 10 / total) != ((done - 1) * 10 / total)) {
+        std::fprintf(stderr, "[%s] %zu/%zu\n", stage.c_str(), done, total);
+      }
+    };
+    const eval::EvalReport report = eval::run_eval(options);
+    eval::save_report(eval::report_json(report, options), cli->json);
+    print_summary(report);
+    std::printf("wrote %s\n", cli->json.string().c_str());
+  });
+}
+
+}  // namespace likeness::cli

@@ -1,0 +1,121 @@
+// The whole evaluation on three shared GRID s1 clips (../shared/data/grid-s1, CC BY 4.0, Cooke
+// et al. 2006) plus planted bad files in the same folder: real tracking (cached under the build
+// tree), the real speech aligner, the committed models. It FAILS, not skips, when the data is
+// missing (a silent skip would hide a broken checkout).
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/common/error.h"
+#include "avatar/eval/aligner_timing.h"
+#include "avatar/eval/eval_json.h"
+#include "avatar/eval/eval_run.h"
+
+namespace likeness::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kGrid = LIKENESS_GRID_S1_DIR;
+const char* const kClips[] = {"bbas3a", "bbbm2p", "bbif1a"};  // dev-split clips, each with B and M
+
+// A folder of the evaluation's layout: links to three shared clips, and bad files beside them.
+fs::path make_folder() {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "eval" / "end_to_end" / "data";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "video");
+  fs::create_directories(dir / "align");
+  for (const char* id : kClips) {
+    fs::create_symlink(kGrid / "video" / (std::string(id) + ".mp4"), dir / "video" / (std::string(id) + ".mp4"));
+    fs::create_symlink(kGrid / "align" / (std::string(id) + ".align"), dir / "align" / (std::string(id) + ".align"));
+  }
+  // A corrupt video with a good align file; a video without align; an align without video.
+  std::ofstream(dir / "video" / "bbaf2n.mp4") << "this is not an mp4 file";
+  fs::copy_file(kGrid / "align" / "bbaf2n.align", dir / "align" / "bbaf2n.align");
+  fs::copy_file(kGrid / "video" / "bbaf3s.mp4", dir / "video" / "bbaf3s.mp4");
+  fs::copy_file(kGrid / "align" / "bbaf4p.align", dir / "align" / "bbaf4p.align");
+  return dir;
+}
+
+TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
+  ASSERT_TRUE(fs::is_directory(kGrid / "video")) << "GRID s1 data not found at " << kGrid;
+  EvalOptions options;
+  options.data_dir = make_folder();
+  options.model_dir = fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1";
+  // Kept between runs (the tracker re-checks it against each video): tracking is most of the
+  // first run's time.
+  options.work_dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "eval" / "end_to_end" / "work";
+  options.timing = aligner_timing_factory();
+  options.timing_name = "aligner";
+  options.threads = 2;
+  const EvalReport report = run_eval(options);
+  const fs::path json_path = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "eval" / "end_to_end" / "eval.json";
+  save_report(report_json(report, options), json_path);
+  const nlohmann::json j = nlohmann::json::parse(read_file(json_path));
+
+  ASSERT_EQ(j["clips"].size(), 3u) << j["skipped"].dump(2);
+  ASSERT_EQ(j["skipped"].size(), 3u);
+  std::map<std::string, std::string> skipped;
+  for (const auto& s : j["skipped"]) skipped[s["id"]] = s["reason"];
+  EXPECT_NE(skipped["bbaf2n"].find("tracking failed"), std::string::npos) << skipped["bbaf2n"];
+  EXPECT_NE(skipped["bbaf3s"].find("no align file"), std::string::npos) << skipped["bbaf3s"];
+  EXPECT_NE(skipped["bbaf4p"].find("no video"), std::string::npos) << skipped["bbaf4p"];
+
+  const auto& s = j["summary"];
+  for (const char* m : {"static", "viseme", "monophone", "full"}) {
+    ASSERT_TRUE(s.contains(m)) << m;
+    for (const char* field : {"mouth_rmse_iod", "aperture_r", "bilabial_closure", "aperture_lag_ms"})
+      ASSERT_TRUE(s[m].contains(field)) << m << "." << field;
+    EXPECT_TRUE(s[m]["mouth_rmse_iod"].is_number()) << m;
+    EXPECT_TRUE(s[m]["bilabial_closure"].is_number()) << m;
+    EXPECT_GE(s[m]["bilabial_segments"].get<int>(), 6) << m;  // each clip has a B and an M
+  }
+  // A static face has no aperture to correlate or to lag: undefined, written as null.
+  EXPECT_TRUE(s["static"]["aperture_r"].is_null());
+  EXPECT_TRUE(s["static"]["aperture_lag_ms"].is_null());
+  for (const char* m : {"viseme", "monophone", "full"}) {
+    EXPECT_TRUE(s[m]["aperture_r"].is_number()) << m;
+    EXPECT_TRUE(s[m]["aperture_lag_ms"].is_number()) << m;
+  }
+  for (const char* field : {"align_word_median_ms", "align_word_p90_ms", "speech_rtf", "text_rtf"})
+    EXPECT_TRUE(s[field].is_number()) << field;
+  EXPECT_EQ(s["word_boundaries"].get<int>(), 3 * 2 * 6);  // six words a clip, two boundaries each
+
+  // The full model moves the mouth the way the speaker did: closer than the rest shape held
+  // still (measured 0.045 against 0.056 IOD), and its aperture rises and falls with the real
+  // one (measured r 0.35 on these three clips: docs/evaluation.md says what limits it).
+  EXPECT_LT(s["full"]["mouth_rmse_iod"].get<double>(), s["static"]["mouth_rmse_iod"].get<double>());
+  EXPECT_GT(s["full"]["aperture_r"].get<double>(), 0.2);
+  // The aligner finds GRID's words near the corpus' boundaries (data.md: median about 10 ms).
+  EXPECT_LT(s["align_word_median_ms"].get<double>(), 40.0);
+
+  for (const auto& c : j["clips"]) {
+    EXPECT_EQ(c["frames"].get<int>(), 75) << c["id"];
+    EXPECT_NEAR(c["synth_frames"].get<int>(), 75, 1) << c["id"];
+    EXPECT_EQ(c["methods"].size(), 4u);
+    EXPECT_GT(c["methods"]["full"]["frames_compared"].get<int>(), 70);
+  }
+}
+
+TEST(EvalEndToEnd, AnEmptyFolderIsAClearError) {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "eval" / "end_to_end" / "empty";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "video");
+  fs::create_directories(dir / "align");
+  EvalOptions options;
+  options.data_dir = dir;
+  options.model_dir = fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1";
+  options.timing = aligner_timing_factory();
+  try {
+    run_eval(options);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no clip to evaluate"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace likeness::eval
