@@ -17,12 +17,12 @@ int main(int argc, char** argv) {
   }
   using namespace likeness;
   const mesh::Mesh face = mesh::load_mesh(mesh::prototype_mesh_path());
-  const int size = 1000;
+  const int size = 800;
   const double scale = size / 19.0;  // the face spans about 16 cm x 18 cm
   const auto to_px = [&](const glm::vec3& p) {
-    return cv::Point2d(size / 2.0 + p.x * scale, size / 2.0 - (p.y - 0.4) * scale);
+    return cv::Point2d(size / 2.0 + p.x * scale, size / 2.0 - (p.y + 0.55) * scale);
   };
-  cv::Mat image(size, size + 330, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat image(size, size + 270, CV_8UC3, cv::Scalar(255, 255, 255));
   for (const auto& t : face.triangles)
     for (int k = 0; k < 3; ++k)
       cv::line(image, to_px(face.positions[t[size_t(k)]]), to_px(face.positions[t[size_t((k + 1) % 3)]]),
@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
     const cv::Scalar c = group_colour[group(i)];
     cv::circle(image, p, 6, c, cv::FILLED, cv::LINE_AA);
     cv::putText(image, std::to_string(i), p + cv::Point2d(7, -5), cv::FONT_HERSHEY_SIMPLEX, 0.45, c, 1, cv::LINE_AA);
-    cv::putText(image, std::to_string(i) + " " + d[size_t(i)].name, cv::Point(size + 10, 25 + i * 25),
-                cv::FONT_HERSHEY_SIMPLEX, 0.5, c, 1, cv::LINE_AA);
+    cv::putText(image, std::to_string(i) + " " + d[size_t(i)].name, cv::Point(size + 10, 22 + i * 20),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, c, 1, cv::LINE_AA);
   }
-  if (!cv::imwrite(argv[1], image)) {
+  if (!cv::imwrite(argv[1], image, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
     std::fprintf(stderr, "cannot write %s\n", argv[1]);
     return 1;
   }
