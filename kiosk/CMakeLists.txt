@@ -10,6 +10,10 @@ target_include_directories(likeness_utterance PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_utterance PUBLIC avatar_audio avatar_speech
                       PRIVATE avatar_speech_espeak avatar_speech_sphinx likeness_warnings)
 
+# The photo avatar package as the renderer's parts (app/photo_avatar.h).
+add_library(likeness_photo_app app/photo_avatar.cpp)
+target_link_libraries(likeness_photo_app PUBLIC likeness_app avatar_photo PRIVATE likeness_warnings)
+
 add_executable(likeness cli/main.cpp cli/cmd_info.cpp cli/cmd_render.cpp cli/cmd_train.cpp cli/cmd_plot.cpp)
 target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CLI11::CLI11 likeness_warnings)
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -22,6 +26,9 @@ target_link_libraries(likeness PRIVATE avatar_eval)
 # likeness synth: text (eSpeak NG) or recorded speech (PocketSphinx) to a motion track.
 target_sources(likeness PRIVATE cli/cmd_synth.cpp)
 target_link_libraries(likeness PRIVATE likeness_utterance)
+# likeness say: an avatar package speaking, to MP4 / PNG frames (media/) or a window.
+target_sources(likeness PRIVATE cli/cmd_say.cpp)
+target_link_libraries(likeness PRIVATE likeness_photo_app kiosk_media)
 # likeness build (avatar/photo); it finds the bundled default photo in the source tree.
 target_sources(likeness PRIVATE cli/cmd_build.cpp)
 target_link_libraries(likeness PRIVATE avatar_photo)

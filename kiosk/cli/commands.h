@@ -13,5 +13,6 @@ void add_build_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
+void add_say_command(CLI::App& app);
 
 }  // namespace likeness::cli

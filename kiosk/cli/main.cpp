@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   likeness::cli::add_plot_command(app);
   likeness::cli::add_eval_command(app);
   likeness::cli::add_synth_command(app);
+  likeness::cli::add_say_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

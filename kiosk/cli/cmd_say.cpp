@@ -1,0 +1,120 @@
+// likeness say: the avatar speaks. Text or a recording -> phones -> motion track -> rendered
+// frames, written as an H.264 + AAC MP4 (and/or PNG frames), or played live in a window where
+// the audio clock drives the animation.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "avatar/common/error.h"
+#include "avatar/common/image_io.h"
+#include "avatar/hmm/model_file.h"
+#include "avatar/photo/avatar_package.h"
+#include "avatar/synth/synthesize.h"
+#include "avatar/train/model_dir.h"
+#include "engine/context.h"
+#include "kiosk/app/avatar_scene.h"
+#include "kiosk/app/photo_avatar.h"
+#include "kiosk/app/utterance.h"
+#include "kiosk/cli/commands.h"
+#include "kiosk/media/mp4_writer.h"
+
+namespace likeness::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SayOptions {
+  app::UtteranceRequest speech;
+  std::string avatar, model, output, png_dir, track;
+  int fps = 30, crf = 20;
+  uint32_t width = 0, height = 0, samples = 4;
+  std::uint32_t seed = 1;
+};
+
+// The photo's shape at `height` lines when no size is given (even sides, for H.264).
+void choose_size(const photo::Avatar& avatar, SayOptions& o) {
+  const double aspect = double(avatar.frame.width) / double(avatar.frame.height);
+  if (o.height == 0) o.height = o.width == 0 ? 720 : uint32_t(std::lround(o.width / aspect));
+  if (o.width == 0) o.width = uint32_t(std::lround(o.height * aspect));
+  o.width += o.width % 2;
+  o.height += o.height % 2;
+}
+
+fs::path frame_path(const fs::path& dir, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", index);
+  return dir / name;
+}
+
+}  // namespace
+
+void add_say_command(CLI::App& app) {
+  auto o = std::make_shared<SayOptions>();
+  auto* cmd = app.add_subcommand("say", "Make the avatar speak: an MP4 (H.264 + AAC) and/or PNG frames");
+  cmd->add_option("--avatar", o->avatar, "Avatar folder from `likeness build`")->required()->check(CLI::ExistingDirectory);
+  auto* text = cmd->add_option("--text", o->speech.text, "Text to speak (UTF-8), through eSpeak NG");
+  auto* text_file = cmd->add_option("--text-file", o->speech.text_file, "Read the text from a file")->check(CLI::ExistingFile);
+  auto* audio = cmd->add_option("--audio", o->speech.audio, "Recorded speech (WAV, FLAC, MP4, MKV, ...)")->check(CLI::ExistingFile);
+  cmd->add_option("--transcript", o->speech.transcript, "What the recording says; without it the speech is recognised first")
+      ->needs(audio);
+  text->excludes(text_file)->excludes(audio);
+  text_file->excludes(audio);
+  cmd->add_option("-o,--output", o->output, "MP4 to write");
+  cmd->add_option("--png-dir", o->png_dir, "Also write every frame as PNG into this folder (frame_00000.png, ...)");
+  cmd->add_option("--track", o->track, "Also write the motion track (likeness-motion) the frames were rendered from");
+  cmd->add_option("--fps", o->fps, "Frame rate")->capture_default_str()->check(CLI::Range(1, 120));
+  cmd->add_option("--width", o->width, "Output width (default: the photo's shape at --height)")->check(CLI::Range(16, 8192));
+  cmd->add_option("--height", o->height, "Output height (default 720)")->check(CLI::Range(16, 8192));
+  cmd->add_option("--samples", o->samples, "MSAA samples (1, 2, 4, 8)")->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd->add_option("--crf", o->crf, "H.264 quality: 0 lossless .. 51; 18-23 look clean")->capture_default_str()
+      ->check(CLI::Range(0, 51));
+  cmd->add_option("--model", o->model, "Model folder; default: the committed GRID s1 models");
+  cmd->add_option("--seed", o->seed, "Seed of the blinks and the gaze")->capture_default_str();
+  cmd->add_option("--voice", o->speech.voice, "eSpeak NG voice (text only)")->capture_default_str();
+  cmd->add_option("--rate", o->speech.words_per_minute, "eSpeak NG words per minute (text only)")->capture_default_str()
+      ->check(CLI::Range(80, 450));
+  cmd->footer("Example: likeness build -o astronaut && likeness say --avatar astronaut --text \"Welcome!\" -o welcome.mp4");
+  cmd->callback([o] {
+    if (o->output.empty() && o->png_dir.empty())
+      throw Error("nowhere to put the result: give -o OUT.mp4 and/or --png-dir DIR");
+    // Everything that can fail on bad files first, before the slow steps.
+    const photo::Avatar avatar = photo::load_avatar(o->avatar);
+    const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
+    const hmm::ModelSet set = hmm::load_model_set(dir.tied());
+    choose_size(avatar, *o);
+    const app::Utterance said = app::make_utterance(o->speech);
+    for (const auto& w : said.warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
+
+    synth::SynthesisOptions synthesis;
+    synthesis.fps = o->fps;
+    synthesis.seed = o->seed;
+    const synth::MotionTrack track = synth::synthesize_motion(set, said.timing, synthesis);
+
+    engine::Context context;
+    app::AvatarView view;
+    view.width = o->width;
+    view.height = o->height;
+    view.samples = o->samples;
+    app::AvatarScene scene(context, app::assets_from_avatar(avatar), view);
+
+    std::unique_ptr<media::Mp4Writer> video;
+    if (!o->output.empty()) {
+      video = std::make_unique<media::Mp4Writer>(o->output, media::Mp4Format{o->width, o->height, o->fps, o->crf,
+                                                                             said.audio.sample_rate});
+      video->add_audio(said.audio.samples);
+    }
+    if (!o->png_dir.empty()) fs::create_directories(o->png_dir);
+    scene.render_track(track, [&](int index, RgbaImage&& frame) {
+      if (video) video->add_frame(frame);
+      if (!o->png_dir.empty()) save_png(frame, frame_path(o->png_dir, index));
+    });
+    if (video) video->finish();
+    if (!o->track.empty()) synth::save_motion_track(track, o->track);
+    std::printf("%s%s: %.2f s, %zu phones, %d frames at %d fps, %ux%u (%s)\n", o->output.c_str(),
+                o->png_dir.empty() ? "" : (" + " + o->png_dir).c_str(), said.timing.duration, said.timing.phones.size(),
+                track.frames(), o->fps, o->width, o->height, context.info().name.c_str());
+  });
+}
+
+}  // namespace likeness::cli
