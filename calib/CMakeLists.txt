@@ -13,7 +13,13 @@ add_library(calib
   correspondences.cpp
   pose_solver.cpp
   quality.cpp
-  simulate.cpp)
+  simulate.cpp
+  calibration_file.cpp
+  warp_map.cpp
+  pictures.cpp
+  manual_solve.cpp
+  camera_capture.cpp
+  surface_export.cpp)
 target_include_directories(calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(calib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(calib PUBLIC avatar_mesh avatar_common Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}

@@ -20,5 +20,7 @@ add_library(engine
   mouth_pass.cpp
   composite_pass.cpp
   avatar_renderer.cpp)
+# the projector warp pass (calib's warp map -> projector image)
+target_sources(engine PRIVATE warp_pass.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm likeness_shaders PRIVATE Eigen3::Eigen likeness_warnings)

@@ -20,6 +20,9 @@ set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # likeness calib (calib/): projector calibration for the engraved glass face.
 target_sources(likeness PRIVATE cli/cmd_calib.cpp)
 target_link_libraries(likeness PRIVATE calib)
+# likeness calib (calib/): projector calibration for the engraved glass face.
+target_sources(likeness PRIVATE cli/cmd_calib.cpp)
+target_link_libraries(likeness PRIVATE calib)
 # likeness eval (avatar/eval): synthesized motion against the real video of the same sentence.
 target_sources(likeness PRIVATE cli/cmd_eval.cpp)
 target_link_libraries(likeness PRIVATE avatar_eval)

@@ -3,6 +3,7 @@
 # shader rebuild when a header it includes changes.
 set(LIKENESS_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(LIKENESS_SHADER_SOURCES motion_model.comp face.vert face.frag)
+list(APPEND LIKENESS_SHADER_SOURCES warp.vert warp.frag)  # the projector warp pass (engine/warp_pass)
 # The avatar's passes (engine/avatar_renderer.h).
 list(APPEND LIKENESS_SHADER_SOURCES eyeball.vert eyeball.frag mouth.vert mouth.frag composite.vert composite.frag)
 

@@ -1,0 +1,202 @@
+#include "calib/calibration_file.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/common/error.h"
+
+namespace likeness::calib {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+// Field access that names the file and the field in every error.
+struct Reader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw Error(source + ": field '" + field + "' " + what);
+  }
+  const json& at(const json& j, const std::string& key, const std::string& path) const {
+    if (!j.is_object() || !j.contains(key)) fail(path + key, "is missing");
+    return j.at(key);
+  }
+  double number(const json& j, const std::string& key, const std::string& path) const {
+    const json& v = at(j, key, path);
+    if (!v.is_number()) fail(path + key, "is not a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path + key, "is not finite");
+    return d;
+  }
+  int integer(const json& j, const std::string& key, const std::string& path) const {
+    const json& v = at(j, key, path);
+    if (!v.is_number_integer()) fail(path + key, "is not an integer");
+    return v.get<int>();
+  }
+  std::string text(const json& j, const std::string& key, const std::string& path) const {
+    const json& v = at(j, key, path);
+    if (!v.is_string()) fail(path + key, "is not a string");
+    return v.get<std::string>();
+  }
+  Eigen::VectorXd vector(const json& v, int n, const std::string& field) const {
+    if (!v.is_array() || int(v.size()) != n) fail(field, "is not an array of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd out(n);
+    for (int i = 0; i < n; ++i) {
+      if (!v[size_t(i)].is_number() || !std::isfinite(v[size_t(i)].get<double>()))
+        fail(field, "has an entry that is not a finite number");
+      out[i] = v[size_t(i)].get<double>();
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+const char* glass_model_name(GlassModel model) {
+  switch (model) {
+    case GlassModel::Apparent: return "apparent";
+    case GlassModel::Exact: return "exact";
+    case GlassModel::Ignore: break;
+  }
+  return "ignore";
+}
+
+GlassModel parse_glass_model(const std::string& name) {
+  if (name == "apparent") return GlassModel::Apparent;
+  if (name == "exact") return GlassModel::Exact;
+  if (name == "ignore") return GlassModel::Ignore;
+  throw Error("unknown glass model '" + name + "' (apparent, exact, ignore)");
+}
+
+std::string format_calibration(const Calibration& c) {
+  json j;
+  j["format"] = "likeness-calibration";
+  j["version"] = kCalibrationFileVersion;
+  const auto& in = c.projector.intrinsics;
+  Eigen::Matrix<double, 9, 1> r;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) r[3 * i + k] = c.projector.pose.rotation(i, k);
+  j["projector"] = {{"name", c.projector_name},
+                    {"width", in.width}, {"height", in.height},
+                    {"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy},
+                    {"distortion", json::array({0.0, 0.0, 0.0, 0.0, 0.0})},
+                    {"rotation", vec(r)}, {"translation", vec(c.projector.pose.translation)}};
+  j["glass"] = {{"front_point", vec(c.glass.point)}, {"front_normal", vec(c.glass.normal)},
+                {"index", c.glass.index}, {"model", glass_model_name(c.model)}};
+  j["surface"] = {{"hash", c.surface_hash}, {"source", c.surface_source}, {"block_size_mm", vec(c.block_size)}};
+  json pts = json::array();
+  for (const auto& p : c.correspondences)
+    pts.push_back({p.camera.x(), p.camera.y(), p.projector.x(), p.projector.y(), p.surface.x(), p.surface.y(), p.surface.z()});
+  j["correspondences"] = pts;
+  const auto& s = c.stats;
+  j["stats"] = {{"method", s.method}, {"reproj_rms_px", s.reproj_rms_px}, {"correspondences", s.correspondences},
+                {"inliers", s.inliers}, {"decode_valid_share", s.decode_valid_share}, {"quality", s.quality},
+                {"quality_reasons", s.quality_reasons}};
+  return j.dump(1) + "\n";
+}
+
+void save_calibration(const Calibration& c, const std::filesystem::path& path) {
+  const std::string text = format_calibration(c);
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+Calibration parse_calibration(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(source + ": not a calibration file (JSON error at byte " + std::to_string(e.byte) + ")");
+  }
+  const Reader rd{source};
+  if (!j.is_object() || !j.contains("format") || j["format"] != "likeness-calibration")
+    throw Error(source + ": not a likeness calibration file (no \"format\": \"likeness-calibration\")");
+  const int version = rd.integer(j, "version", "");
+  if (version != kCalibrationFileVersion)
+    throw Error(source + ": calibration file version " + std::to_string(version) + " is not supported (this build reads " +
+                std::to_string(kCalibrationFileVersion) + ")");
+  Calibration c;
+  const json& p = rd.at(j, "projector", "");
+  c.projector_name = rd.text(p, "name", "projector.");
+  auto& in = c.projector.intrinsics;
+  in.width = rd.integer(p, "width", "projector.");
+  in.height = rd.integer(p, "height", "projector.");
+  if (in.width < 2 || in.height < 2 || in.width > 16384 || in.height > 16384)
+    rd.fail("projector.width/height", "is not a usable resolution");
+  in.fx = rd.number(p, "fx", "projector.");
+  in.fy = rd.number(p, "fy", "projector.");
+  in.cx = rd.number(p, "cx", "projector.");
+  in.cy = rd.number(p, "cy", "projector.");
+  if (in.fx <= 0 || in.fy <= 0) rd.fail("projector.fx/fy", "must be positive");
+  const auto dist = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");
+  if (dist.norm() != 0) rd.fail("projector.distortion", "must be zero (distortion is not modelled)");
+  const auto r = rd.vector(rd.at(p, "rotation", "projector."), 9, "projector.rotation");
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) c.projector.pose.rotation(i, k) = r[3 * i + k];
+  const Mat3& R = c.projector.pose.rotation;
+  if ((R * R.transpose() - Mat3::Identity()).norm() > 1e-6 || std::abs(R.determinant() - 1) > 1e-6)
+    rd.fail("projector.rotation", "is not a rotation matrix");
+  c.projector.pose.translation = rd.vector(rd.at(p, "translation", "projector."), 3, "projector.translation");
+
+  const json& g = rd.at(j, "glass", "");
+  c.glass.point = rd.vector(rd.at(g, "front_point", "glass."), 3, "glass.front_point");
+  c.glass.normal = rd.vector(rd.at(g, "front_normal", "glass."), 3, "glass.front_normal");
+  if (std::abs(c.glass.normal.norm() - 1) > 1e-6) rd.fail("glass.front_normal", "is not a unit vector");
+  c.glass.index = rd.number(g, "index", "glass.");
+  if (c.glass.index < 1.0 || c.glass.index > 3.0) rd.fail("glass.index", "is not a refractive index (1 to 3)");
+  try {
+    c.model = parse_glass_model(rd.text(g, "model", "glass."));
+  } catch (const Error& e) {
+    rd.fail("glass.model", e.what());
+  }
+  const json& s = rd.at(j, "surface", "");
+  c.surface_hash = rd.text(s, "hash", "surface.");
+  if (c.surface_hash.size() != 16) rd.fail("surface.hash", "is not 16 hex digits");
+  c.surface_source = rd.text(s, "source", "surface.");
+  c.block_size = rd.vector(rd.at(s, "block_size_mm", "surface."), 3, "surface.block_size_mm");
+
+  const json& pts = rd.at(j, "correspondences", "");
+  if (!pts.is_array()) rd.fail("correspondences", "is not an array");
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const auto v = rd.vector(pts[i], 7, "correspondences[" + std::to_string(i) + "]");
+    c.correspondences.push_back({Vec2(v[0], v[1]), Vec2(v[2], v[3]), Vec3(v[4], v[5], v[6])});
+  }
+  const json& st = rd.at(j, "stats", "");
+  c.stats.method = rd.text(st, "method", "stats.");
+  c.stats.reproj_rms_px = rd.number(st, "reproj_rms_px", "stats.");
+  c.stats.correspondences = rd.integer(st, "correspondences", "stats.");
+  c.stats.inliers = rd.integer(st, "inliers", "stats.");
+  c.stats.decode_valid_share = rd.number(st, "decode_valid_share", "stats.");
+  c.stats.quality = rd.text(st, "quality", "stats.");
+  const json& reasons = rd.at(st, "quality_reasons", "stats.");
+  if (!reasons.is_array()) rd.fail("stats.quality_reasons", "is not an array");
+  for (const auto& reason : reasons) {
+    if (!reason.is_string()) rd.fail("stats.quality_reasons", "has an entry that is not a string");
+    c.stats.quality_reasons.push_back(reason.get<std::string>());
+  }
+  return c;
+}
+
+Calibration load_calibration(const std::filesystem::path& path) {
+  return parse_calibration(read_file(path), path.string());
+}
+
+void check_matches(const Calibration& c, const std::string& surface_hash, int output_width, int output_height,
+                   const std::string& source) {
+  if (c.surface_hash != surface_hash)
+    throw Error(source + ": calibration is for surface " + c.surface_hash + " (" + c.surface_source +
+                "), not for this surface " + surface_hash + "; calibrate again for this surface");
+  if (c.output_width() != output_width || c.output_height() != output_height)
+    throw Error(source + ": calibration is for a " + std::to_string(c.output_width()) + "x" +
+                std::to_string(c.output_height()) + " projector output, not " + std::to_string(output_width) + "x" +
+                std::to_string(output_height));
+}
+
+}  // namespace likeness::calib
