@@ -140,7 +140,7 @@ void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
                  "avatar_face_layer");
   output_ = Image(context_,
                   {width, height, kColorFormat,
-                   attachment | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
+                   attachment | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_SAMPLE_COUNT_1_BIT,
                    VK_IMAGE_ASPECT_COLOR_BIT},
                   "avatar_output");
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
@@ -153,6 +153,11 @@ void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
                   VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_,
                   VK_IMAGE_ASPECT_DEPTH_BIT},
                  "avatar_depth");
+  background_ = Image(context_,
+                      {width, height, kColorFormat, attachment | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                       VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT},
+                      "avatar_background");
+  background_ready_ = false;
   camera_ = frame_camera(framing_, {width, height});
 }
 
@@ -162,6 +167,7 @@ void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) 
   frames.retire(std::move(output_));
   frames.retire(std::move(color_msaa_));
   frames.retire(std::move(depth_));
+  frames.retire(std::move(background_));
   create_targets(width, height);
   composite_.bind_layer(layer_, &frames);
 }
@@ -231,84 +237,112 @@ void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) 
   const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkAccessFlags2 color_write = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  const VkAccessFlags2 color_rw = color_write | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
   const VkPipelineStageFlags2 depth_stages =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  // Previous contents are discarded (UNDEFINED); the source stages order this frame's writes
-  // after the previous frame's composite read of the layer and the presenter's copy of the output.
-  transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | color_out,
-                   VK_ACCESS_2_NONE, color_out, color_write);
-  if (msaa)
-    transition_image(cmd, color_msaa_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out, VK_ACCESS_2_NONE, color_out, color_write);
-  transition_image(cmd, depth_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_stages, VK_ACCESS_2_NONE, depth_stages,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-
   const VkExtent2D extent = output_.extent();
-  const VkRect2D area = layer_rect(input.mode_weights, input.blend_weights);
+  const VkRect2D whole{{0, 0}, extent};
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  if (area.extent.width > 0 && area.extent.height > 0) {
-    // Eyeballs, mouth interior and face share one depth buffer: what the face covers hides them.
+  const auto begin_color = [&](VkImageView view, VkAttachmentLoadOp load, const VkRect2D& area) {
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = msaa ? color_msaa_.view() : layer_.view();
+    color.imageView = view;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // coverage 0: the photo shows
-    if (msaa) {
-      color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-      color.resolveImageView = layer_.view();
-      color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    }
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = depth_.view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    color.loadOp = load;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = area;
     rendering.layerCount = 1;
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &area);
-    eyes_.record(cmd, camera_.clip_from_model, input.gaze);
-    mouth_.record(cmd, camera_.clip_from_model);
-    record_face(cmd, input);
+  };
+
+  // The framed photo changes only with the output size: rendered once, then copied each frame
+  // (a full-frame textured pass costs more than the rest of the frame on a CPU rasteriser).
+  if (!background_ready_) {
+    transition_image(cmd, background_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out, VK_ACCESS_2_NONE, color_out, color_write);
+    begin_color(background_.view(), VK_ATTACHMENT_LOAD_OP_DONT_CARE, whole);
+    composite_.record_background(cmd, camera_.photo_uv_from_ndc, settings_.clear_color);
     vkCmdEndRendering(cmd);
+    transition_image(cmd, background_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, color_out, color_write, VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_TRANSFER_READ_BIT);
+    background_ready_ = true;
   }
+  // Output = background. The source stages order this after the presenter's copy out of the
+  // previous frame's output.
+  transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, color_out | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                   VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  VkImageCopy copy{};
+  copy.srcSubresource = copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.extent = {extent.width, extent.height, 1};
+  vkCmdCopyImage(cmd, background_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 1, &copy);
+  transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT, color_out, color_rw);
+
+  const VkRect2D area = layer_rect(input.mode_weights, input.blend_weights);
+  if (area.extent.width == 0 || area.extent.height == 0) return;  // avatar off screen: the photo alone
+
+  // Previous contents are discarded (UNDEFINED); the source stages order this frame's writes
+  // after the previous frame's reads of the layer.
+  if (msaa) {
+    transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | color_out,
+                     VK_ACCESS_2_NONE, color_out, color_write);
+    transition_image(cmd, color_msaa_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out, VK_ACCESS_2_NONE, color_out, color_write);
+  }
+  transition_image(cmd, depth_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_stages, VK_ACCESS_2_NONE, depth_stages,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+  // Eyeballs, mouth interior and face share one depth buffer: what the face covers hides them.
+  // MSAA: into the multisampled target (cleared to coverage 0), resolved into the layer.
+  // Single-sampled: straight onto the output, over the photo already there.
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = msaa ? color_msaa_.view() : output_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = msaa ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+  if (msaa) {
+    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    color.resolveImageView = layer_.view();
+    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = area;
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &rendering);
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+  eyes_.record(cmd, camera_.clip_from_model, input.gaze);
+  mouth_.record(cmd, camera_.clip_from_model);
+  record_face(cmd, input);
+  vkCmdEndRendering(cmd);
+  if (!msaa) return;
+
+  // The layer over the photo, inside the rectangle only (premultiplied "over" blending).
   transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, color_write,
                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-
-  // Composite: every output pixel written once, single-sampled.
-  transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                   VK_ACCESS_2_NONE, color_out, color_write);
-  VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  out.imageView = output_.view();
-  out.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  out.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  out.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &out;
-  vkCmdBeginRendering(cmd, &rendering);
-  const VkRect2D whole{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &whole);
-  gpu::CompositeParams params;
-  params.uv_from_ndc = composite_.has_photo() ? camera_.photo_uv_from_ndc : glm::vec4(0.0f, 0.0f, -1.0f, -1.0f);
-  params.layer_rect = {float(area.offset.x), float(area.offset.y), float(area.offset.x) + float(area.extent.width),
-                       float(area.offset.y) + float(area.extent.height)};
-  params.border = settings_.clear_color;
-  composite_.record(cmd, params);
+  begin_color(output_.view(), VK_ATTACHMENT_LOAD_OP_LOAD, area);
+  composite_.record_over(cmd);
   vkCmdEndRendering(cmd);
 }
 

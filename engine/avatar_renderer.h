@@ -1,10 +1,11 @@
 #pragma once
 // The avatar's frame: motion-model compute pass (modes + blink blend shape) -> eyeball pass
-// (gaze) -> mouth-interior pass -> face pass, all in one MSAA rendering with a shared depth
-// buffer inside the avatar's conservative screen rectangle, resolved into a face layer -> the
-// composite of that layer over the photograph at the output's resolution. Recorded into one
-// command buffer per frame; inputs are plain arrays, so engine/ stays free of the avatar's
-// file formats.
+// (gaze) -> mouth-interior pass -> face pass, all in one rendering with a shared depth buffer
+// inside the avatar's conservative screen rectangle -> composite over the photograph at the
+// output's resolution. The photo, framed for the output, is rendered once per output size and
+// copied in each frame; with MSAA the passes resolve into a face layer that is blended over it
+// inside the rectangle, single-sampled they draw straight onto it. Recorded into one command
+// buffer per frame; inputs are plain arrays, so engine/ stays free of the avatar's file formats.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -53,8 +54,10 @@ class AvatarRenderer {
   // framing, output size), naming what is wrong. settings.clear_color is the border colour.
   AvatarRenderer(Context& context, const AvatarDesc& desc, const RenderSettings& settings);
 
-  // Records the whole frame into `cmd`. Leaves output() in COLOR_ATTACHMENT_OPTIMAL, written at
-  // the COLOR_ATTACHMENT_OUTPUT stage (what Presenter::record_handoff expects).
+  // Records the whole frame into `cmd` (which must be submitted: the first frame after
+  // construction or resize also renders the cached background). Leaves output() in
+  // COLOR_ATTACHMENT_OPTIMAL, written at the COLOR_ATTACHMENT_OUTPUT stage (what
+  // Presenter::record_handoff expects).
   void record(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
 
   // New output size; the old targets are retired to `frames` (they may still be in flight).
@@ -94,6 +97,8 @@ class AvatarRenderer {
   UniquePipelineLayout face_layout_;
   UniquePipeline face_pipeline_;
   Image color_msaa_, depth_, layer_, output_;
+  Image background_;                    // the framed photo at the output size
+  mutable bool background_ready_ = false;  // rendered by the first frame after a (re)size
   FrameCamera camera_;
 };
 

@@ -11,10 +11,11 @@
 #include "engine/vk_check.h"
 #include "shaders/composite_frag.spv.h"
 #include "shaders/composite_vert.spv.h"
+#include "shaders/layer_over_frag.spv.h"
 
 namespace likeness::engine {
 
-static_assert(sizeof(gpu::CompositeParams) == 48);
+static_assert(sizeof(gpu::CompositeParams) == 32);
 
 namespace {
 
@@ -57,6 +58,10 @@ CompositePass::CompositePass(Context& context, Uploader& uploader, uint32_t phot
   desc.layout = layout_;
   desc.color_format = color_format;
   pipeline_ = make_mesh_pipeline(context, desc, "composite_pipeline");
+  const UniqueShaderModule over = make_shader_module(context, likeness_spirv_layer_over_frag, "layer_over_frag");
+  desc.fragment = over;
+  desc.blend_premultiplied_over = true;
+  over_pipeline_ = make_mesh_pipeline(context, desc, "layer_over_pipeline");
 }
 
 void CompositePass::bind_layer(const Image& layer, FrameRing* frames) {
@@ -80,10 +85,20 @@ void CompositePass::bind_layer(const Image& layer, FrameRing* frames) {
   descriptors_ = std::move(fresh);
 }
 
-void CompositePass::record(VkCommandBuffer cmd, const gpu::CompositeParams& params) const {
+void CompositePass::record_background(VkCommandBuffer cmd, const glm::vec4& photo_uv_from_ndc,
+                                      const glm::vec4& border) const {
+  gpu::CompositeParams params;
+  params.uv_from_ndc = has_photo_ ? photo_uv_from_ndc : glm::vec4(0.0f, 0.0f, -1.0f, -1.0f);
+  params.border = border;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &descriptors_.set, 0, nullptr);
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
+void CompositePass::record_over(VkCommandBuffer cmd) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, over_pipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &descriptors_.set, 0, nullptr);
   vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The composite: a full-screen triangle that puts the resolved face layer (premultiplied by its
-// MSAA coverage) over the photograph, sampled through the face camera's framing
-// (engine/photo_framing.h). Single-sampled and cheap: one texture fetch of the photo per pixel,
-// one of the layer inside the face's rectangle.
+// The composite, in two parts. record_background(): a full-screen triangle that samples the
+// photograph through the face camera's framing (engine/photo_framing.h) at the output's
+// resolution; the renderer does it once per output size and caches the result, because on a CPU
+// rasteriser a full-frame textured pass costs more than the rest of the frame. record_over():
+// inside the face's rectangle only, the resolved face layer (premultiplied by its MSAA coverage)
+// blended over the output that already holds that background.
 #include <cstdint>
 #include <span>
 
@@ -30,9 +32,11 @@ class CompositePass {
   // layer was bound, its descriptors are retired to `frames` (a frame in flight may use them).
   void bind_layer(const Image& layer, FrameRing* frames);
 
-  // Inside an active single-sample rendering covering the output. The layer must be in
-  // SHADER_READ_ONLY_OPTIMAL.
-  void record(VkCommandBuffer cmd, const gpu::CompositeParams& params) const;
+  // Inside an active single-sample rendering covering the output: photo (or border) everywhere.
+  void record_background(VkCommandBuffer cmd, const glm::vec4& photo_uv_from_ndc, const glm::vec4& border) const;
+  // Inside an active single-sample rendering (colour loaded) whose scissor is the layer's
+  // rendered rectangle; the layer must be in SHADER_READ_ONLY_OPTIMAL.
+  void record_over(VkCommandBuffer cmd) const;
 
   bool has_photo() const { return has_photo_; }
 
@@ -43,7 +47,7 @@ class CompositePass {
   UniqueSampler sampler_;
   SingleDescriptorSet descriptors_;
   UniquePipelineLayout layout_;
-  UniquePipeline pipeline_;
+  UniquePipeline pipeline_, over_pipeline_;
 };
 
 }  // namespace likeness::engine

@@ -23,6 +23,7 @@ struct MeshPipelineDesc {
   VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment, no depth test
   bool depth_write = true;
+  bool blend_premultiplied_over = false;  // out = src + (1 - src.a) * dst (else: replace)
 };
 
 UniquePipeline make_mesh_pipeline(Context& context, const MeshPipelineDesc& desc, const std::string& name);

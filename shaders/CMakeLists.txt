@@ -5,7 +5,8 @@ set(LIKENESS_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(LIKENESS_SHADER_SOURCES motion_model.comp face.vert face.frag)
 list(APPEND LIKENESS_SHADER_SOURCES warp.vert warp.frag)  # the projector warp pass (engine/warp_pass)
 # The avatar's passes (engine/avatar_renderer.h).
-list(APPEND LIKENESS_SHADER_SOURCES eyeball.vert eyeball.frag mouth.vert mouth.frag composite.vert composite.frag)
+list(APPEND LIKENESS_SHADER_SOURCES eyeball.vert eyeball.frag mouth.vert mouth.frag composite.vert composite.frag
+  layer_over.frag)
 
 set(generated_headers)
 foreach(source IN LISTS LIKENESS_SHADER_SOURCES)

@@ -15,10 +15,9 @@ struct MouthParams {
   mat4 clip_from_model;
 };
 
-// Composite: the photo under the resolved face layer, at the output's resolution.
+// Composite, background part: the photo at the output's resolution.
 struct CompositeParams {
   vec4 uv_from_ndc;  // photo uv = ndc.xy * uv_from_ndc.xy + uv_from_ndc.zw (v from the top)
-  vec4 layer_rect;   // pixels x0 y0 x1 y1 of the face layer that were rendered this frame
   vec4 border;       // colour where the output shows no photo (letterbox bars, no photo)
 };
 LIKENESS_GPU_NAMESPACE_END
