@@ -4,7 +4,11 @@
 // transcript the words are aligned first, then the phones within them; without one the
 // utterance is recognised with the en-us language model and the hypothesis is aligned.
 // Lexical stress comes from the project's lexicon (lexicon.h), so stressed and unstressed vowel
-// models are used as trained.
+// models are used as trained. How it works, the edge repair and measured accuracy:
+// docs/speech-alignment.md.
+//
+// Not thread-safe: a SpeechAligner owns one PocketSphinx decoder (a single search state), so
+// align() must not run on two threads at once on one aligner; use one aligner per thread.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,9 +28,10 @@ struct AlignerOptions {
   std::filesystem::path phone_language_model = "/usr/share/pocketsphinx/model/en-us/en-us-phone.lm.bin";
   // An alignment whose speech frames fit their phones worse than free phone decoding by more
   // than this (SpeechAlignment::score_gap) is refused as a transcript that does not match the
-  // audio. Measured on GRID s1 (docs/speech-alignment.md): right transcripts up to ~37, other
-  // clips' transcripts 47 and more. Infinity turns the check off.
-  double max_score_gap = 45.0;
+  // audio. Measured (docs/speech-alignment.md): right transcripts up to 38 on GRID s1 and 46 on
+  // eSpeak NG's synthetic speech; other GRID clips' transcripts 19 to 56 where they aligned at
+  // all. Infinity turns the check off.
+  double max_score_gap = 50.0;
   // Check + repair of the utterance's first and last phone against the audio's energy
   // (speech_edges.h). Off only to show what the decoder alone does.
   bool repair_edges = true;

@@ -45,7 +45,7 @@ std::string with_sphinx_cause(const std::string& what) {
   return t_last_error.empty() ? what : what + " (PocketSphinx: " + t_last_error + ")";
 }
 
-constexpr double kPhoneLoopBeam = 1e-20;
+constexpr double kPhoneLoopBeam = 1e-10;
 
 void require_file(const std::filesystem::path& p, const char* what) {
   std::error_code ec;
@@ -70,6 +70,9 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
                     lm = paths.language_model.string();
   // -remove_silence no: the voice-activity filter drops frames and shifts every time that
   // follows a removed stretch (seen: word times 0.6-0.8 s early on GRID).
+  // The default beams stay: wider ones (1e-80, wbeam 1e-60) let the right transcript of some of
+  // eSpeak's fast speech align, but also 37 of 40 other GRID clips' transcripts (17 of 40 with
+  // the defaults), which the fit check then cannot tell apart.
   // No -dither: its random generator runs on across utterances, so the same audio aligned
   // twice came out different; decode() adds a fixed dither of its own instead.
   cmd_ln_t* config = paths.language_model.empty()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 
 #include "avatar/common/error.h"
@@ -125,6 +126,21 @@ TEST(SpeechAligner, SilentAudioIsAnError) {
   audio::Audio hiss{std::vector<int16_t>(32000), 16000};
   for (size_t k = 0; k < hiss.samples.size(); ++k) hiss.samples[k] = static_cast<int16_t>((k * 7919) % 61 - 30);
   EXPECT_NE(error_of(hiss, "hello world").find("silent"), std::string::npos);
+}
+
+TEST(SpeechAligner, NoTranscriptAndNothingRecognisedIsAnError) {
+  // Loud, but not speech: a steady 1 kHz tone and white noise. Recognition hears no words.
+  audio::Audio tone{std::vector<int16_t>(32000), 16000}, noise{std::vector<int16_t>(32000), 16000};
+  uint32_t state = 1;
+  for (size_t k = 0; k < tone.samples.size(); ++k) {
+    tone.samples[k] = static_cast<int16_t>(std::lround(8000 * std::sin(2 * 3.14159265358979 * 1000 * double(k) / 16000)));
+    state = state * 1664525u + 1013904223u;
+    noise.samples[k] = static_cast<int16_t>((static_cast<int>(state >> 20) - 2048) / 8);
+  }
+  for (const audio::Audio* a : {&tone, &noise}) {
+    const std::string e = error_of(*a, " \t\n ");
+    EXPECT_NE(e.find("found no words"), std::string::npos) << e;
+  }
 }
 
 TEST(SpeechAligner, AudioTooShortForItsTranscriptIsAnError) {
