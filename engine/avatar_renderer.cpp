@@ -128,11 +128,15 @@ void AvatarRenderer::create_face_pipeline() {
   face_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_pipeline");
 }
 
-void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
+void AvatarRenderer::check_size(uint32_t width, uint32_t height) const {
   if (width == 0 || height == 0 || width > context_.limits().maxImageDimension2D ||
       height > context_.limits().maxImageDimension2D)
     throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " is outside what the device supports");
+}
+
+void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
+  check_size(width, height);
   const VkImageUsageFlags attachment = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   layer_ = Image(context_,
                  {width, height, kColorFormat, attachment | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
@@ -163,6 +167,7 @@ void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
 
 void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) {
   if (width == output_.desc().width && height == output_.desc().height) return;
+  check_size(width, height);  // before anything is retired, so a bad size leaves this usable
   frames.retire(std::move(layer_));
   frames.retire(std::move(output_));
   frames.retire(std::move(color_msaa_));

@@ -73,6 +73,7 @@ class AvatarRenderer {
   VkRect2D layer_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const;
 
  private:
+  void check_size(uint32_t width, uint32_t height) const;
   void create_targets(uint32_t width, uint32_t height);
   void create_face_pipeline();
   void record_face(VkCommandBuffer cmd, const AvatarFrameInput& input) const;

@@ -83,6 +83,16 @@ RgbaImage AvatarScene::read(const engine::FrameContext& frame) {
   return image;
 }
 
+void AvatarScene::resize(uint32_t width, uint32_t height) {
+  try {
+    renderer_->resize(width, height, *frames_);
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("avatar: ") + e.what());
+  }
+  view_.width = width;
+  view_.height = height;
+}
+
 RgbaImage AvatarScene::render_frame(const AvatarPose& pose) { return read(submit(pose)); }
 
 void AvatarScene::render_track(const synth::MotionTrack& track, const std::function<void(int, RgbaImage&&)>& sink) {

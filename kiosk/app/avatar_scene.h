@@ -76,6 +76,9 @@ class AvatarScene {
   // Throws likeness::Error if the track has more modes than the basis.
   void render_track(const synth::MotionTrack& track, const std::function<void(int, RgbaImage&&)>& sink);
 
+  // A new output size (a window resized); frames in flight keep their old targets until done.
+  void resize(uint32_t width, uint32_t height);
+
   // Records and submits one frame without reading it back (waits only for the frame two back).
   void submit_frame(const AvatarPose& pose) { submit(pose); }
 

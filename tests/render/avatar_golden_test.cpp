@@ -332,6 +332,30 @@ TEST_F(AvatarGolden, OutputResolutionIsIndependentOfThePhoto) {
     }
 }
 
+// Resizing renews the targets, the cached background and the composite's descriptors while
+// frames are in flight: the next frames equal a scene made at the new size, resizing back gives
+// the original picture again, and a bad size leaves the scene usable.
+TEST_F(AvatarGolden, ResizeMatchesAFreshScene) {
+  app::AvatarView view;
+  view.width = kWidth;
+  view.height = kHeight;
+  view.shading = 0.6f;
+  app::AvatarScene scene(context(), *assets_, view);
+  (void)scene.render_frame({});
+  scene.submit_frame({});  // still in flight while resizing
+  scene.resize(320, 400);
+  const RgbaImage resized = scene.render_frame({});
+  view.width = 320;
+  view.height = 400;
+  app::AvatarScene fresh(context(), *assets_, view);
+  EXPECT_TRUE(test::compare_images(fresh.render_frame({}), resized, {0, 0.0}).passed);
+  scene.resize(kWidth, kHeight);
+  const RgbaImage original = render({});
+  EXPECT_TRUE(test::compare_images(original, scene.render_frame({}), {0, 0.0}).passed);
+  EXPECT_THROW(scene.resize(0, 10), Error);
+  EXPECT_TRUE(test::compare_images(original, scene.render_frame({}), {0, 0.0}).passed);
+}
+
 TEST_F(AvatarGolden, InconsistentPartsAreRejected) {
   app::AvatarView view;
   view.width = 64;
