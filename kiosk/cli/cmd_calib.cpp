@@ -214,19 +214,17 @@ void add_verify(CLI::App& calib_cmd) {
           !calib::project_through_glass(rig.projector, rig.glass, surface.positions[v], tru) ||
           !c.projector.intrinsics.contains(cal))
         continue;
-      // Bilinear between the four pixel centres around `cal` (all four must see the surface).
-      const int x0 = int(std::floor(cal.x())), y0 = int(std::floor(cal.y()));
+      // The surface's local mm per projector pixel (the true projector's view, finite
+      // differences at the nearest pixel) turns the pixel error into mm on the surface.
+      const int x0 = int(std::lround(cal.x())), y0 = int(std::lround(cal.y()));
       if (x0 < 0 || y0 < 0 || x0 + 1 >= truth_view.width || y0 + 1 >= truth_view.height) continue;
-      if (!truth_view.hit(x0, y0) || !truth_view.hit(x0 + 1, y0) || !truth_view.hit(x0, y0 + 1) ||
-          !truth_view.hit(x0 + 1, y0 + 1))
-        continue;
-      const double fx = cal.x() - x0, fy = cal.y() - y0;
-      const calib::Vec3 lit = (1 - fx) * (1 - fy) * truth_view.point[truth_view.index(x0, y0)] +
-                              fx * (1 - fy) * truth_view.point[truth_view.index(x0 + 1, y0)] +
-                              (1 - fx) * fy * truth_view.point[truth_view.index(x0, y0 + 1)] +
-                              fx * fy * truth_view.point[truth_view.index(x0 + 1, y0 + 1)];
+      if (!truth_view.hit(x0, y0) || !truth_view.hit(x0 + 1, y0) || !truth_view.hit(x0, y0 + 1)) continue;
+      const calib::Vec3 p00 = truth_view.point[truth_view.index(x0, y0)];
+      const calib::Vec3 dx = truth_view.point[truth_view.index(x0 + 1, y0)] - p00;
+      const calib::Vec3 dy = truth_view.point[truth_view.index(x0, y0 + 1)] - p00;
+      const calib::Vec2 e = cal - tru;
+      sum_mm += (dx * e.x() + dy * e.y()).norm();
       sum_px += (cal - tru).norm();
-      sum_mm += (lit - surface.positions[v]).norm();
       ++n;
     }
     if (n == 0) throw Error("verify: no landmark lands on the surface under this calibration");
