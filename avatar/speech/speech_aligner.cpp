@@ -7,7 +7,10 @@
 // silence after any phone (PocketSphinx's default filler loops) produced the known defect of
 // the first phone placed at t = 0, before the leading silence (~19% of GRID clips): with no
 // silence allowed inside a word, the word's first phone cannot be split off from its other
-// phones.
+// phones. On breathy leading silence the first phone still stretched back to t = 0 (the models
+// fit the noise better with a closure than with SIL), so the edges are then checked against the
+// audio's energy and repaired (speech_edges.h). Then a free phone loop judges the fit
+// (wrong transcripts).
 #include "avatar/speech/speech_aligner.h"
 
 #include <algorithm>
