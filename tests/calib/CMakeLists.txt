@@ -1,9 +1,15 @@
 # calib: geometry, Gray code and decoder, the simulated rig and its thresholds (docs/calibration.md).
 add_executable(calib_unit_tests geometry_test.cpp gray_code_test.cpp calibration_file_test.cpp manual_solve_test.cpp
-  camera_capture_test.cpp surface_export_test.cpp)
+  surface_export_test.cpp)
 target_link_libraries(calib_unit_tests PRIVATE calib GTest::gtest_main likeness_warnings)
 target_compile_definitions(calib_unit_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_unit_tests LABELS unit cpu)
+
+# Not `unit` (ASan + LeakSanitizer): it runs OpenCV's video backends, not checked under the sanitizer.
+add_executable(calib_camera_tests camera_capture_test.cpp)
+target_link_libraries(calib_camera_tests PRIVATE calib GTest::gtest_main likeness_warnings)
+target_compile_definitions(calib_camera_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(calib_camera_tests LABELS cpu)
 
 add_executable(calib_sim_tests simulated_rig_test.cpp)
 target_link_libraries(calib_sim_tests PRIVATE calib GTest::gtest_main likeness_warnings)
