@@ -89,17 +89,23 @@ Eyeball build_one(const cv::Mat& photo, const mesh::Mesh& fitted, const PhotoFra
   const cv::Vec3b iris_mean = mean_colour(texture, iris_seen, cv::Vec3b(60, 70, 90));
   texture.setTo(cv::Scalar(sclera_mean), ~in_disc);  // never seen; keeps the rim's filtering clean
   SynthesisSettings settings;
-  settings.window = 5;  // an iris is 15-30 texels across: a 7-wide window would find few sources
+  // An iris is 15-30 texels across: a 7-wide window would find few sources (5, then 3, below).
   settings.seed = seed;
   cv::Mat known = visible.clone();
   const auto complete = [&](const cv::Mat& fill, const cv::Mat& source, cv::Vec3b fallback, const char* part) {
-    try {
-      synthesize_texture(texture, known, fill, source, settings);
-    } catch (const Error&) {
-      texture.setTo(cv::Scalar(fallback), fill);
-      warnings.push_back(std::string("too little of the ") + side + " eye's " + part +
-                         " is visible to synthesise from: filled with its mean colour");
+    // A small eye may hold no whole 5 x 5 window of sclera: try 3 x 3 before giving up.
+    for (int window : {5, 3}) {
+      settings.window = window;
+      try {
+        synthesize_texture(texture, known, fill, source, settings);
+        known |= fill;
+        return;
+      } catch (const Error&) {
+      }
     }
+    texture.setTo(cv::Scalar(fallback), fill);
+    warnings.push_back(std::string("too little of the ") + side + " eye's " + part +
+                       " is visible to synthesise from: filled with its mean colour");
     known |= fill;
   };
   complete(iris_fill, iris_seen, iris_mean, "iris");

@@ -19,3 +19,8 @@ target_include_directories(speech_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(speech_bench PRIVATE LIKENESS_GRID_S1_DIR="${PROJECT_SOURCE_DIR}/../shared/data/grid-s1")
 target_link_libraries(speech_bench PRIVATE avatar_speech_sphinx avatar_audio benchmark::benchmark likeness_warnings)
 set_target_properties(speech_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# likeness build's stages on a 1024 x 1024 photo (docs/performance.md).
+add_executable(photo_bench photo_bench.cpp)
+target_compile_definitions(photo_bench PRIVATE LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(photo_bench PRIVATE avatar_photo benchmark::benchmark likeness_warnings)
+set_target_properties(photo_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
