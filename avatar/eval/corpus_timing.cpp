@@ -72,8 +72,14 @@ class CorpusTiming final : public TimingSource {
 }  // namespace
 
 TimingSourceFactory corpus_timing_factory() {
-  auto lexicon = std::make_shared<const speech::Lexicon>(speech::Lexicon::load(speech::Lexicon::default_path()));
-  return [lexicon] { return std::make_unique<CorpusTiming>(lexicon); };
+  // Loaded by the first source made (the run makes them one after another on one thread), so
+  // a run that fails before any clip does not pay for the whole lexicon.
+  auto lexicon = std::make_shared<std::shared_ptr<const speech::Lexicon>>();
+  return [lexicon] {
+    if (!*lexicon)
+      *lexicon = std::make_shared<const speech::Lexicon>(speech::Lexicon::load(speech::Lexicon::default_path()));
+    return std::make_unique<CorpusTiming>(*lexicon);
+  };
 }
 
 }  // namespace likeness::eval

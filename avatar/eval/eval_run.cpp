@@ -223,8 +223,6 @@ EvalReport run_eval(const EvalOptions& options) {
   EvalReport report;
   report.timing_name = options.timing_name;
   report.methods = options.methods;
-  const Models models = load_models(options);
-
   const EvalFolder folder = list_eval_folder(options.data_dir);
   report.skipped = folder.skipped;
   for (const auto& s : folder.skipped) options.log("skipped " + s.id + ": " + s.reason);
@@ -235,6 +233,9 @@ EvalReport run_eval(const EvalOptions& options) {
     throw Error("no clip to evaluate in '" + options.data_dir.string() + "'" +
                 (folder.clips.empty() ? std::string(" (it holds no pair of video/<id>.mp4 and align/<id>.align)")
                                       : std::string(" (none matches the selection)")));
+  // After the folder (a wrong folder fails at once), before tracking (a wrong model folder
+  // does not wait for it).
+  const Models models = load_models(options);
 
   // Tracks (from the cache where it is fresh).
   std::vector<capture::ClipJob> jobs;

@@ -36,8 +36,8 @@ class TimingSource {
 
 using TimingSourceFactory = std::function<std::unique_ptr<TimingSource>()>;
 
-// The corpus timing; loads the lexicon (festlex-cmu) once for all threads. Throws
-// likeness::Error when the lexicon is missing.
+// The corpus timing; the first source made loads the lexicon (festlex-cmu) for all of them and
+// throws likeness::Error when it is missing. Make the sources on one thread.
 TimingSourceFactory corpus_timing_factory();
 
 }  // namespace likeness::eval

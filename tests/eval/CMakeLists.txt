@@ -27,6 +27,9 @@ set(_expect ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.sh)
 set(_out ${PROJECT_BINARY_DIR}/test-output/eval/cli)
 set(_models ${PROJECT_SOURCE_DIR}/avatar/models/grid-s1)
 file(MAKE_DIRECTORY ${_out}/empty/video ${_out}/empty/align)
+# One clip whose files pair up (the video is never opened: the model fails first).
+file(WRITE ${_out}/one/video/bbaf2n.mp4 "placeholder")
+file(WRITE ${_out}/one/align/bbaf2n.align "0 10000 sil\n10000 20000 bin\n20000 30000 blue\n30000 40000 at\n40000 50000 f\n50000 60000 two\n60000 70000 now\n70000 75000 sil\n")
 function(likeness_eval_failure name regex)
   add_test(NAME cli.eval_${name} COMMAND ${_expect} "${regex}" -- ${ARGN})
   set_tests_properties(cli.eval_${name} PROPERTIES LABELS "cli")
@@ -35,8 +38,8 @@ likeness_eval_failure(missing_data "data folder '/nonexistent/grid' does not exi
   ${_likeness} eval --data /nonexistent/grid --model ${_models} --json ${_out}/x.json)
 likeness_eval_failure(empty_data "no clip to evaluate"
   ${_likeness} eval --data ${_out}/empty --model ${_models} --json ${_out}/x.json --timing corpus)
-likeness_eval_failure(missing_model "landmarks.txt"
-  ${_likeness} eval --data ${_out}/empty --model /nonexistent/model --json ${_out}/x.json)
+likeness_eval_failure(missing_model "/nonexistent/model/landmarks.txt"
+  ${_likeness} eval --data ${_out}/one --model /nonexistent/model --json ${_out}/x.json)
 likeness_eval_failure(json_folder_missing "cannot write '/nonexistent/out/x.json'"
   ${_likeness} eval --data ${_out}/empty --model ${_models} --json /nonexistent/out/x.json)
 likeness_eval_failure(bad_id_list "not_ids.txt:1: .* is not a clip id"
