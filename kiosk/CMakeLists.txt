@@ -20,9 +20,6 @@ set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # likeness calib (calib/): projector calibration for the engraved glass face.
 target_sources(likeness PRIVATE cli/cmd_calib.cpp)
 target_link_libraries(likeness PRIVATE calib)
-# likeness calib (calib/): projector calibration for the engraved glass face.
-target_sources(likeness PRIVATE cli/cmd_calib.cpp)
-target_link_libraries(likeness PRIVATE calib)
 # likeness eval (avatar/eval): synthesized motion against the real video of the same sentence.
 target_sources(likeness PRIVATE cli/cmd_eval.cpp)
 target_link_libraries(likeness PRIVATE avatar_eval)
@@ -31,7 +28,7 @@ target_sources(likeness PRIVATE cli/cmd_synth.cpp)
 target_link_libraries(likeness PRIVATE likeness_utterance)
 # likeness say: an avatar package speaking, to MP4 / PNG frames (media/) or a window.
 target_sources(likeness PRIVATE cli/cmd_say.cpp)
-target_link_libraries(likeness PRIVATE likeness_photo_app kiosk_media)
+target_link_libraries(likeness PRIVATE likeness_photo_app kiosk_media kiosk_playback)
 # likeness build (avatar/photo); it finds the bundled default photo in the source tree.
 target_sources(likeness PRIVATE cli/cmd_build.cpp)
 target_link_libraries(likeness PRIVATE avatar_photo)
@@ -59,3 +56,8 @@ pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 add_library(kiosk_media media/mp4_writer.cpp media/audio_player.cpp)
 target_include_directories(kiosk_media PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG_ENCODE PkgConfig::SDL2 likeness_warnings)
+
+# playback/: an avatar speaking live in a window, driven by the audio clock.
+add_library(kiosk_playback playback/live_playback.cpp)
+target_include_directories(kiosk_playback PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kiosk_playback PUBLIC likeness_app kiosk_window avatar_audio PRIVATE kiosk_media glfw likeness_warnings)

@@ -55,7 +55,7 @@ AvatarScene::~AvatarScene() {
   frames_.reset();  // waits for this scene's frames in flight
 }
 
-engine::FrameContext AvatarScene::submit(const AvatarPose& pose) {
+std::optional<engine::FrameContext> AvatarScene::submit(const AvatarPose& pose, engine::Presenter* presenter) {
   if (pose.alphas.size() > face_.model.mode_count)
     throw Error(std::to_string(pose.alphas.size()) + " alphas given but the basis has " +
                 std::to_string(face_.model.mode_count) + " modes");
@@ -65,13 +65,21 @@ engine::FrameContext AvatarScene::submit(const AvatarPose& pose) {
   input.blend_weights = blend_weights_;
   input.gaze = {pose.gaze_yaw_degrees, pose.gaze_pitch_degrees};
   input.light.w = view_.shading;
+  engine::Presenter& out = presenter != nullptr ? *presenter : *presenter_;
   engine::FrameContext& frame = frames_->begin();
-  presenter_->begin_frame(frame);
-  renderer_->record(frame.cmd, input);
-  presenter_->record_handoff(frame, renderer_->output());
-  frames_->submit();
-  presenter_->end_frame(frame);
+  const bool drawn = out.begin_frame(frame);
+  if (drawn) {
+    renderer_->record(frame.cmd, input);
+    out.record_handoff(frame, renderer_->output());
+  }
+  frames_->submit(out.submit_waits(frame), out.submit_signals(frame));
+  out.end_frame(frame);
+  if (!drawn) return std::nullopt;
   return frame;  // a copy: the slot's context is reused two frames on
+}
+
+bool AvatarScene::present_frame(const AvatarPose& pose, engine::Presenter& presenter) {
+  return submit(pose, &presenter).has_value();
 }
 
 RgbaImage AvatarScene::read(const engine::FrameContext& frame) {
@@ -93,22 +101,27 @@ void AvatarScene::resize(uint32_t width, uint32_t height) {
   view_.height = height;
 }
 
-RgbaImage AvatarScene::render_frame(const AvatarPose& pose) { return read(submit(pose)); }
+AvatarPose track_pose(const synth::MotionTrack& track, int frame, std::vector<float>& alphas) {
+  alphas.resize(size_t(track.modes()));
+  for (int k = 0; k < track.modes(); ++k) alphas[size_t(k)] = static_cast<float>(track.alphas(frame, k));
+  AvatarPose pose;
+  pose.alphas = alphas;
+  pose.blink = static_cast<float>(track.blink[size_t(frame)]);
+  pose.gaze_yaw_degrees = static_cast<float>(track.gaze[size_t(frame)].yaw);
+  pose.gaze_pitch_degrees = static_cast<float>(track.gaze[size_t(frame)].pitch);
+  return pose;
+}
+
+RgbaImage AvatarScene::render_frame(const AvatarPose& pose) { return read(*submit(pose)); }
 
 void AvatarScene::render_track(const synth::MotionTrack& track, const std::function<void(int, RgbaImage&&)>& sink) {
   if (track.modes() > int(face_.model.mode_count))
     throw Error("the motion track has " + std::to_string(track.modes()) + " modes but the basis has " +
                 std::to_string(face_.model.mode_count));
-  std::vector<float> alphas(size_t(track.modes()));
+  std::vector<float> alphas;
   std::optional<engine::FrameContext> pending;
   for (int i = 0; i < track.frames(); ++i) {
-    for (int k = 0; k < track.modes(); ++k) alphas[size_t(k)] = static_cast<float>(track.alphas(i, k));
-    AvatarPose pose;
-    pose.alphas = alphas;
-    pose.blink = static_cast<float>(track.blink[size_t(i)]);
-    pose.gaze_yaw_degrees = static_cast<float>(track.gaze[size_t(i)].yaw);
-    pose.gaze_pitch_degrees = static_cast<float>(track.gaze[size_t(i)].pitch);
-    const engine::FrameContext submitted = submit(pose);
+    const engine::FrameContext submitted = *submit(track_pose(track, i, alphas));  // offscreen never skips
     // Frame i is queued; now read frame i - 1 (its slot is reused only when frame i + 1 begins).
     if (pending) sink(i - 1, read(*pending));
     pending = submitted;

@@ -61,6 +61,10 @@ struct AvatarPose {
   float gaze_yaw_degrees = 0.0f, gaze_pitch_degrees = 0.0f;  // avatar/synth/gaze.h's axes
 };
 
+// Frame `frame` of `track` as a pose; its alphas live in `alphas` (resized here), which must
+// outlive the pose.
+AvatarPose track_pose(const synth::MotionTrack& track, int frame, std::vector<float>& alphas);
+
 class AvatarScene {
  public:
   // Throws likeness::Error when the parts do not fit together (basis vs. mesh, anchors, sizes).
@@ -82,12 +86,19 @@ class AvatarScene {
   // Records and submits one frame without reading it back (waits only for the frame two back).
   void submit_frame(const AvatarPose& pose) { submit(pose); }
 
+  // Renders one frame and hands it to `presenter` (a window's swapchain presenter made on
+  // frames()) instead of the scene's own offscreen target. False when the presenter skipped the
+  // frame (its swapchain being rebuilt, a minimised window).
+  bool present_frame(const AvatarPose& pose, engine::Presenter& presenter);
+  engine::FrameRing& frames() { return *frames_; }
+
   const engine::AvatarRenderer& renderer() const { return *renderer_; }
   bool has_blink() const { return blink_index_.has_value(); }
 
  private:
-  // Records and submits one frame; returns the frame to read back.
-  engine::FrameContext submit(const AvatarPose& pose);
+  // Records and submits one frame through `presenter` (default: the offscreen one); returns the
+  // frame to read back, or nothing when the presenter skipped it.
+  std::optional<engine::FrameContext> submit(const AvatarPose& pose, engine::Presenter* presenter = nullptr);
   RgbaImage read(const engine::FrameContext& frame);
 
   engine::Context& context_;

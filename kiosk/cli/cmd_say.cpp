@@ -18,6 +18,7 @@
 #include "kiosk/app/utterance.h"
 #include "kiosk/cli/commands.h"
 #include "kiosk/media/mp4_writer.h"
+#include "kiosk/playback/live_playback.h"
 
 namespace likeness::cli {
 namespace {
@@ -28,7 +29,8 @@ struct SayOptions {
   app::UtteranceRequest speech;
   std::string avatar, model, output, png_dir, track;
   int fps = 30, crf = 20;
-  uint32_t width = 0, height = 0, samples = 4;
+  uint32_t width = 0, height = 0, samples = 4, monitor = 0;
+  bool window = false, fullscreen = false, mute = false;
   std::uint32_t seed = 1;
 };
 
@@ -62,6 +64,10 @@ void add_say_command(CLI::App& app) {
   text_file->excludes(audio);
   cmd->add_option("-o,--output", o->output, "MP4 to write");
   cmd->add_option("--png-dir", o->png_dir, "Also write every frame as PNG into this folder (frame_00000.png, ...)");
+  cmd->add_flag("--window", o->window, "Play it live in a window with sound (the audio clock drives the face)");
+  cmd->add_flag("--fullscreen", o->fullscreen, "With --window: fullscreen, as a kiosk shows it");
+  cmd->add_option("--monitor", o->monitor, "With --window: which monitor (0: primary)")->capture_default_str();
+  cmd->add_flag("--mute", o->mute, "With --window: no sound (the wall clock drives the face)");
   cmd->add_option("--track", o->track, "Also write the motion track (likeness-motion) the frames were rendered from");
   cmd->add_option("--fps", o->fps, "Frame rate")->capture_default_str()->check(CLI::Range(1, 120));
   cmd->add_option("--width", o->width, "Output width (default: the photo's shape at --height)")->check(CLI::Range(16, 8192));
@@ -76,8 +82,8 @@ void add_say_command(CLI::App& app) {
       ->check(CLI::Range(80, 450));
   cmd->footer("Example: likeness build -o astronaut && likeness say --avatar astronaut --text \"Welcome!\" -o welcome.mp4");
   cmd->callback([o] {
-    if (o->output.empty() && o->png_dir.empty())
-      throw Error("nowhere to put the result: give -o OUT.mp4 and/or --png-dir DIR");
+    if (o->output.empty() && o->png_dir.empty() && !o->window)
+      throw Error("nowhere to put the result: give -o OUT.mp4, --png-dir DIR and/or --window");
     // Everything that can fail on bad files first, before the slow steps.
     const photo::Avatar avatar = photo::load_avatar(o->avatar);
     const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
@@ -91,29 +97,44 @@ void add_say_command(CLI::App& app) {
     synthesis.seed = o->seed;
     const synth::MotionTrack track = synth::synthesize_motion(set, said.timing, synthesis);
 
-    engine::Context context;
     app::AvatarView view;
     view.width = o->width;
     view.height = o->height;
     view.samples = o->samples;
-    app::AvatarScene scene(context, app::assets_from_avatar(avatar), view);
-
-    std::unique_ptr<media::Mp4Writer> video;
-    if (!o->output.empty()) {
-      video = std::make_unique<media::Mp4Writer>(o->output, media::Mp4Format{o->width, o->height, o->fps, o->crf,
-                                                                             said.audio.sample_rate});
-      video->add_audio(said.audio.samples);
-    }
-    if (!o->png_dir.empty()) fs::create_directories(o->png_dir);
-    scene.render_track(track, [&](int index, RgbaImage&& frame) {
-      if (video) video->add_frame(frame);
-      if (!o->png_dir.empty()) save_png(frame, frame_path(o->png_dir, index));
-    });
-    if (video) video->finish();
+    const app::AvatarAssets assets = app::assets_from_avatar(avatar);
     if (!o->track.empty()) synth::save_motion_track(track, o->track);
-    std::printf("%s%s: %.2f s, %zu phones, %d frames at %d fps, %ux%u (%s)\n", o->output.c_str(),
-                o->png_dir.empty() ? "" : (" + " + o->png_dir).c_str(), said.timing.duration, said.timing.phones.size(),
-                track.frames(), o->fps, o->width, o->height, context.info().name.c_str());
+    if (!o->output.empty() || !o->png_dir.empty()) {
+      engine::Context context;
+      app::AvatarScene scene(context, assets, view);
+      std::unique_ptr<media::Mp4Writer> video;
+      if (!o->output.empty()) {
+        video = std::make_unique<media::Mp4Writer>(o->output, media::Mp4Format{o->width, o->height, o->fps, o->crf,
+                                                                               said.audio.sample_rate});
+        video->add_audio(said.audio.samples);
+      }
+      if (!o->png_dir.empty()) fs::create_directories(o->png_dir);
+      scene.render_track(track, [&](int index, RgbaImage&& frame) {
+        if (video) video->add_frame(frame);
+        if (!o->png_dir.empty()) save_png(frame, frame_path(o->png_dir, index));
+      });
+      if (video) video->finish();
+      std::printf("wrote %s%s%s: %.2f s, %zu phones, %d frames at %d fps, %ux%u (%s)\n", o->output.c_str(),
+                  o->output.empty() || o->png_dir.empty() ? "" : " and ", o->png_dir.c_str(), said.timing.duration,
+                  said.timing.phones.size(), track.frames(), o->fps, o->width, o->height, context.info().name.c_str());
+    }
+    if (o->window) {
+      playback::PlaybackOptions play;
+      play.window.fullscreen = o->fullscreen;
+      play.window.monitor = o->monitor;
+      play.window.width = o->width;
+      play.window.height = o->height;
+      play.view = view;
+      play.sound = !o->mute;
+      const playback::PlaybackReport shown = playback::play_in_window(assets, track, said.audio, play);
+      std::printf("played %.2f s in a window: %d frames shown, %d of the track's %d frames, %s clock\n", shown.seconds,
+                  shown.frames_presented, shown.track_frames_shown, track.frames(),
+                  shown.audio_clock ? "audio" : "wall");
+    }
   });
 }
 

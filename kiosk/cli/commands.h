@@ -9,7 +9,6 @@ void add_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_calib_command(CLI::App& app);
-void add_calib_command(CLI::App& app);
 void add_build_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_eval_command(CLI::App& app);

@@ -14,7 +14,6 @@ int main(int argc, char** argv) {
   likeness::cli::add_render_command(app);
   likeness::cli::add_train_command(app);
   likeness::cli::add_calib_command(app);
-  likeness::cli::add_calib_command(app);
   likeness::cli::add_build_command(app);
   likeness::cli::add_plot_command(app);
   likeness::cli::add_eval_command(app);

@@ -33,7 +33,9 @@ struct AudioPlayer::Impl {
   int rate = 0;
   SDL_AudioDeviceID device = 0;
   int buffer_samples = 0;
-  std::atomic<int64_t> handed{0};                   // samples given to the device so far
+  // Samples the device has taken, the silence after the end included: the clock keeps running
+  // at the device's pace after the speech (a player holds the rest pose on it).
+  std::atomic<int64_t> handed{0};
   std::atomic<Clock::rep> last_callback_ns{0};  // steady-clock ticks at the latest request
   bool started = false;
 
@@ -44,7 +46,7 @@ struct AudioPlayer::Impl {
     const int64_t count = std::clamp<int64_t>(int64_t(self->samples.size()) - from, 0, wanted);
     if (count > 0) std::memcpy(stream, self->samples.data() + from, size_t(count) * sizeof(int16_t));
     std::memset(stream + count * int64_t(sizeof(int16_t)), 0, size_t(bytes - count * int64_t(sizeof(int16_t))));
-    self->handed.store(from + count);
+    self->handed.store(from + wanted);
     self->last_callback_ns.store(Clock::now().time_since_epoch().count());
   }
 };
@@ -91,7 +93,9 @@ double AudioPlayer::seconds() const {
   return std::clamp(heard, 0.0, double(handed) / impl_->rate);
 }
 
-bool AudioPlayer::finished() const { return impl_->handed.load() >= int64_t(impl_->samples.size()); }
+bool AudioPlayer::finished() const {
+  return impl_->handed.load() >= int64_t(impl_->samples.size()) + impl_->buffer_samples;
+}
 
 double AudioPlayer::duration() const { return double(impl_->samples.size()) / impl_->rate; }
 

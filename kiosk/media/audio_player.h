@@ -30,10 +30,11 @@ class AudioPlayer final : public PlaybackClock {
   AudioPlayer& operator=(const AudioPlayer&) = delete;
 
   void start() override;
-  // Samples handed to the device, less the device's buffer (still to be heard), plus the time
-  // since the device last asked for more, never past what was handed over.
+  // Samples the device has taken (silence after the end included), less the device's buffer
+  // (still to be heard), plus the time since the device last asked for more, never past what it
+  // has taken. Keeps running after the audio ends.
   double seconds() const override;
-  bool finished() const;  // every sample was handed to the device
+  bool finished() const;  // every sample has been through the device's buffer
   double duration() const;
 
  private:

@@ -41,3 +41,25 @@ add_test(NAME cli.train_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_end_to_end.sh ${likeness} ${PROJECT_SOURCE_DIR}/../shared/data/grid-s1
           ${out}/train)
 set_tests_properties(cli.train_end_to_end PROPERTIES LABELS "cli;data" TIMEOUT 600)
+
+# likeness synth and plot: text and recorded speech to a motion track, and its picture.
+add_test(NAME cli.synth_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_end_to_end.sh ${likeness} ${out}/synth)
+set_tests_properties(cli.synth_end_to_end PROPERTIES LABELS "cli" TIMEOUT 300)
+likeness_cli_failure(synth_nothing_given "nothing to say" ${likeness} synth -o ${out}/x.motion)
+likeness_cli_failure(synth_model_missing "/nonexistent/models/hmm_tied.txt"
+  ${likeness} synth --text hello --model /nonexistent/models -o ${out}/x.motion)
+likeness_cli_failure(plot_corrupt_track "three_vertex.basis:1:.*likeness-motion"
+  ${likeness} plot ${inputs}/three_vertex.basis -o ${out}/x.png)
+
+# likeness say end to end: the MP4's frames, audio and mouth motion against the motion track.
+find_package(PkgConfig REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS videoio imgproc)
+find_package(nlohmann_json REQUIRED)
+pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+add_executable(say_sync_tests say_sync_test.cpp)
+target_include_directories(say_sync_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(say_sync_tests PRIVATE avatar_train avatar_synth PkgConfig::FFMPEG_PROBE opencv_videoio
+                      opencv_imgproc nlohmann_json::nlohmann_json GTest::gtest_main likeness_warnings)
+target_compile_definitions(say_sync_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
+add_dependencies(say_sync_tests likeness)
+likeness_discover_tests(say_sync_tests LABELS cli vulkan ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")

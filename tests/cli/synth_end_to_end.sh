@@ -7,7 +7,9 @@ rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL: $*"; exit 1; }
 
 text="Welcome to the museum. Please press the button."
-"$likeness" synth --text "$text" --fps 25 -o "$out/text.motion" --wav "$out/text.wav" \
+# --rate 150: at eSpeak's default 175 words/minute the aligner refuses this sentence as not
+# fitting (a known limit, docs/speech-alignment.md: wider beams would accept wrong transcripts).
+"$likeness" synth --text "$text" --rate 150 --fps 25 -o "$out/text.motion" --wav "$out/text.wav" \
   --lab "$out/text.lab" --textgrid "$out/text.TextGrid" > "$out/text.log"
 head -1 "$out/text.motion" | grep -qx "likeness-motion 1" || fail "not a motion track"
 grep -q "^fps 25$" "$out/text.motion" || fail "fps not 25"

@@ -20,3 +20,10 @@ add_executable(kiosk_media_tests mp4_writer_test.cpp audio_player_test.cpp)
 target_link_libraries(kiosk_media_tests PRIVATE kiosk_media PkgConfig::FFMPEG_PROBE opencv_videoio GTest::gtest_main likeness_warnings)
 target_compile_definitions(kiosk_media_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(kiosk_media_tests LABELS unit)
+
+# kiosk/playback on Xvfb: the audio clock (SDL's disk driver) drives the shown frames.
+add_executable(kiosk_playback_tests live_playback_test.cpp)
+target_link_libraries(kiosk_playback_tests PRIVATE kiosk_playback GTest::gtest_main likeness_warnings)
+target_compile_definitions(kiosk_playback_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(kiosk_playback_tests LABELS vulkan window RESOURCE_LOCK x_display
+                        ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")

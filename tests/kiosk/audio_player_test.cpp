@@ -49,7 +49,7 @@ TEST(AudioPlayer, DiskDriverReceivesTheSamplesAndTheClockFollowsRealTime) {
   for (size_t i = 1; i < clock_readings.size(); ++i) EXPECT_GE(clock_readings[i] + 1e-9, clock_readings[i - 1]);
   ASSERT_GE(clock_readings.size(), 5u);
   EXPECT_GT(clock_readings.back(), 0.3);
-  EXPECT_LE(clock_readings.back(), 0.6 + 1e-9);
+  EXPECT_LE(clock_readings.back(), 0.6 + 0.1);  // the audio, then at most a device buffer of silence
   EXPECT_LT(clock_readings.back(), wall_readings.back() + 0.05);
 
   // What the device got holds exactly the samples given, after the silence SDL writes while
