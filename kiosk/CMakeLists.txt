@@ -24,7 +24,7 @@ target_link_libraries(likeness PRIVATE calib)
 target_sources(likeness PRIVATE cli/cmd_eval.cpp)
 target_link_libraries(likeness PRIVATE avatar_eval)
 # likeness synth: text (eSpeak NG) or recorded speech (PocketSphinx) to a motion track.
-target_sources(likeness PRIVATE cli/cmd_synth.cpp)
+target_sources(likeness PRIVATE cli/cmd_synth.cpp cli/utterance_options.cpp)
 target_link_libraries(likeness PRIVATE likeness_utterance)
 # likeness say: an avatar package speaking, to MP4 / PNG frames (media/) or a window.
 target_sources(likeness PRIVATE cli/cmd_say.cpp)

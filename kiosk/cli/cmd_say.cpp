@@ -17,6 +17,7 @@
 #include "kiosk/app/photo_avatar.h"
 #include "kiosk/app/utterance.h"
 #include "kiosk/cli/commands.h"
+#include "kiosk/cli/utterance_options.h"
 #include "kiosk/media/mp4_writer.h"
 #include "kiosk/playback/live_playback.h"
 
@@ -55,13 +56,7 @@ void add_say_command(CLI::App& app) {
   auto o = std::make_shared<SayOptions>();
   auto* cmd = app.add_subcommand("say", "Make the avatar speak: an MP4 (H.264 + AAC) and/or PNG frames");
   cmd->add_option("--avatar", o->avatar, "Avatar folder from `likeness build`")->required()->check(CLI::ExistingDirectory);
-  auto* text = cmd->add_option("--text", o->speech.text, "Text to speak (UTF-8), through eSpeak NG");
-  auto* text_file = cmd->add_option("--text-file", o->speech.text_file, "Read the text from a file")->check(CLI::ExistingFile);
-  auto* audio = cmd->add_option("--audio", o->speech.audio, "Recorded speech (WAV, FLAC, MP4, MKV, ...)")->check(CLI::ExistingFile);
-  cmd->add_option("--transcript", o->speech.transcript, "What the recording says; without it the speech is recognised first")
-      ->needs(audio);
-  text->excludes(text_file)->excludes(audio);
-  text_file->excludes(audio);
+  add_utterance_options(*cmd, o->speech);
   cmd->add_option("-o,--output", o->output, "MP4 to write");
   cmd->add_option("--png-dir", o->png_dir, "Also write every frame as PNG into this folder (frame_00000.png, ...)");
   cmd->add_flag("--window", o->window, "Play it live in a window with sound (the audio clock drives the face)");
@@ -77,9 +72,6 @@ void add_say_command(CLI::App& app) {
       ->check(CLI::Range(0, 51));
   cmd->add_option("--model", o->model, "Model folder; default: the committed GRID s1 models");
   cmd->add_option("--seed", o->seed, "Seed of the blinks and the gaze")->capture_default_str();
-  cmd->add_option("--voice", o->speech.voice, "eSpeak NG voice (text only)")->capture_default_str();
-  cmd->add_option("--rate", o->speech.words_per_minute, "eSpeak NG words per minute (text only)")->capture_default_str()
-      ->check(CLI::Range(80, 450));
   cmd->footer("Example: likeness build -o astronaut && likeness say --avatar astronaut --text \"Welcome!\" -o welcome.mp4");
   cmd->callback([o] {
     if (o->output.empty() && o->png_dir.empty() && !o->window)

@@ -13,6 +13,7 @@
 #include "avatar/train/model_dir.h"
 #include "kiosk/app/utterance.h"
 #include "kiosk/cli/commands.h"
+#include "kiosk/cli/utterance_options.h"
 
 namespace likeness::cli {
 namespace {
@@ -29,21 +30,12 @@ struct SynthOptions {
 void add_synth_command(CLI::App& app) {
   auto o = std::make_shared<SynthOptions>();
   auto* cmd = app.add_subcommand("synth", "Synthesize facial motion from text or recorded speech (a motion track)");
-  auto* text = cmd->add_option("--text", o->speech.text, "Text to speak (UTF-8), through eSpeak NG");
-  auto* text_file = cmd->add_option("--text-file", o->speech.text_file, "Read the text from a file")->check(CLI::ExistingFile);
-  auto* audio = cmd->add_option("--audio", o->speech.audio, "Recorded speech (WAV, FLAC, MP4, MKV, ...)")->check(CLI::ExistingFile);
-  cmd->add_option("--transcript", o->speech.transcript, "What the recording says; without it the speech is recognised first")
-      ->needs(audio);
-  text->excludes(text_file)->excludes(audio);
-  text_file->excludes(audio);
+  add_utterance_options(*cmd, o->speech);
   cmd->add_option("--model", o->model, "Model folder (likeness train's output); default: the committed GRID s1 models");
   cmd->add_option("--set", o->set, "HMM set: full (tied-state triphones) or monophone")->capture_default_str()
       ->check(CLI::IsMember({"full", "monophone"}));
   cmd->add_option("--fps", o->fps, "Output frame rate")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   cmd->add_option("--seed", o->seed, "Seed of the blinks and the gaze")->capture_default_str();
-  cmd->add_option("--voice", o->speech.voice, "eSpeak NG voice (text only)")->capture_default_str();
-  cmd->add_option("--rate", o->speech.words_per_minute, "eSpeak NG words per minute (text only)")->capture_default_str()
-      ->check(CLI::Range(80, 450));
   cmd->add_option("-o,--output", o->output, "Motion track to write (likeness-motion)")->required();
   cmd->add_option("--wav", o->wav, "Also write the speech as 16-bit WAV");
   cmd->add_option("--lab", o->lab, "Also write the phone timing as HTK labels");

@@ -63,3 +63,6 @@ target_link_libraries(say_sync_tests PRIVATE avatar_train avatar_synth PkgConfig
 target_compile_definitions(say_sync_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
 add_dependencies(say_sync_tests likeness)
 likeness_discover_tests(say_sync_tests LABELS cli vulkan ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
+likeness_cli_failure(say_nowhere_to_write "nowhere to put the result" ${likeness} say --avatar ${inputs} --text hi)
+likeness_cli_failure(say_not_an_avatar "cannot load avatar.*no avatar.txt"
+  ${likeness} say --avatar ${inputs} --text hi -o ${out}/x.mp4)
