@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "avatar/common/error.h"
 
@@ -36,6 +37,34 @@ std::vector<uint32_t> range(uint32_t first, uint32_t end) {
   std::vector<uint32_t> out;
   for (uint32_t v = first; v < end; ++v) out.push_back(v);
   return out;
+}
+
+// The face surface's depth at (x, y): the front-most face triangle over that point, or nothing
+// where no triangle covers it (the open mouth itself).
+std::optional<double> face_depth_at(const mesh::Mesh& face, double x, double y) {
+  std::optional<double> depth;
+  for (const auto& t : face.triangles) {
+    const glm::vec3 &a = face.positions[t[0]], &b = face.positions[t[1]], &c = face.positions[t[2]];
+    const double d = (double(b.y) - c.y) * (double(a.x) - c.x) + (double(c.x) - b.x) * (double(a.y) - c.y);
+    if (std::abs(d) < 1e-12) continue;
+    const double l1 = ((double(b.y) - c.y) * (x - c.x) + (double(c.x) - b.x) * (y - c.y)) / d;
+    const double l2 = ((double(c.y) - a.y) * (x - c.x) + (double(a.x) - c.x) * (y - c.y)) / d;
+    const double l3 = 1.0 - l1 - l2;
+    if (l1 < 0 || l2 < 0 || l3 < 0) continue;
+    const double z = l1 * a.z + l2 * b.z + l3 * c.z;
+    if (!depth || z > *depth) depth = z;
+  }
+  return depth;
+}
+
+// Keeps every vertex at least `margin` behind the face surface in front of it: the cavity is
+// wider and deeper than the lip opening, and where the cheeks and chin curve back faster than
+// it does it would otherwise show through the skin as dark patches.
+void keep_behind_face(mesh::Mesh& m, uint32_t first, uint32_t end, const mesh::Mesh& face, double margin) {
+  for (uint32_t v = first; v < end; ++v) {
+    glm::vec3& p = m.positions[v];
+    if (const auto z = face_depth_at(face, p.x, p.y); z && p.z > *z - margin) p.z = float(*z - margin);
+  }
 }
 
 }  // namespace
@@ -76,6 +105,7 @@ MouthInterior build_mouth_interior(const mesh::Mesh& face, const motion::Basis& 
   const Grid upper = add_grid(m, 8, 1, arch(y_upper + 0.15 * width, y_upper - 0.16 * width));
   const Grid lower = add_grid(m, 8, 1, arch(y_lower + 0.10 * width, y_lower - 0.20 * width));
   const uint32_t cavity_end = upper.first, upper_end = lower.first, lower_end = uint32_t(m.vertex_count());
+  keep_behind_face(m, cavity.first, lower_end, face, 0.3);
   m.vertex_sets["cavity"] = range(cavity.first, cavity_end);
   m.vertex_sets["upper_teeth"] = range(upper.first, upper_end);
   m.vertex_sets["lower_teeth"] = range(lower.first, lower_end);

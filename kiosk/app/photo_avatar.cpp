@@ -1,5 +1,6 @@
 #include "kiosk/app/photo_avatar.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,7 +13,7 @@ namespace {
 // Linear colours. The cavity is not black: a real mouth's shadowed tongue and palate read as a
 // dark red-brown, and pure black looks like a hole in the picture.
 const glm::vec4 kCavity{0.045f, 0.012f, 0.010f, 1.0f};
-const glm::vec4 kTeeth{0.62f, 0.58f, 0.50f, 1.0f};
+const glm::vec4 kTeeth{0.80f, 0.76f, 0.66f, 1.0f};
 
 const float* field_at(const motion::Basis& b, uint32_t field, uint32_t vertex) {
   return &b.fields_xyz[(size_t(field) * b.vertex_count + vertex) * 3];
@@ -28,11 +29,18 @@ engine::MouthGeometry mouth_geometry(const photo::MouthInterior& mouth, const mo
                 std::to_string(m.vertex_count()));
   if (b.field_count() > face_basis.field_count() || photo::kChinVertex >= face_basis.vertex_count)
     throw Error("mouth interior: its basis does not belong to this face's basis");
-  std::vector<bool> teeth(m.vertex_count(), false);
+  // Teeth are unlit: shading them by hand, darker toward the corners of the arch where the
+  // cheeks shadow them, keeps a smile from reading as one flat block.
+  std::vector<float> teeth_shade(m.vertex_count(), 0.0f);  // 0: not a tooth
   for (const char* set : {"upper_teeth", "lower_teeth"}) {
     const auto it = m.vertex_sets.find(set);
-    if (it != m.vertex_sets.end())
-      for (uint32_t v : it->second) teeth[v] = true;
+    if (it == m.vertex_sets.end() || it->second.empty()) continue;
+    float lo = 1e30f, hi = -1e30f;
+    for (uint32_t v : it->second) lo = std::min(lo, m.positions[v].x), hi = std::max(hi, m.positions[v].x);
+    for (uint32_t v : it->second) {
+      const float side = hi > lo ? std::abs(2.0f * (m.positions[v].x - lo) / (hi - lo) - 1.0f) : 0.0f;
+      teeth_shade[v] = 1.0f - 0.55f * side * side;
+    }
   }
   engine::MouthGeometry g;
   g.vertices.resize(m.vertex_count());
@@ -57,7 +65,7 @@ engine::MouthGeometry mouth_geometry(const photo::MouthInterior& mouth, const mo
     out.position = m.positions[v];
     out.anchor = photo::kChinVertex;
     out.weight = float(w);
-    out.color = teeth[v] ? kTeeth : kCavity;
+    out.color = teeth_shade[v] > 0.0f ? glm::vec4(glm::vec3(kTeeth) * teeth_shade[v], 1.0f) : kCavity;
   }
   for (const auto& t : m.triangles) g.indices.insert(g.indices.end(), t.begin(), t.end());
   return g;
