@@ -2,6 +2,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <optional>
+
+#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -195,6 +198,38 @@ TEST(AvatarPackage, RefusesPointsForAnotherPhoto) {
       motion::load_basis(fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
   expect_error([&] { build_avatar(Photo{photo, {}}, prototype_points(), prototype(), basis, {}, report); },
                "640x640 image but the photo is 300x300");
+}
+
+
+// Front-most face depth over (x, y), computed here independently of the builder.
+std::optional<double> front_depth(const mesh::Mesh& face, double x, double y) {
+  std::optional<double> best;
+  for (const auto& t : face.triangles) {
+    const glm::dvec3 a(face.positions[t[0]]), b(face.positions[t[1]]), c(face.positions[t[2]]);
+    const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if (std::abs(area) < 1e-12) continue;
+    const double u = ((b.x - x) * (c.y - y) - (c.x - x) * (b.y - y)) / area;
+    const double v = ((c.x - x) * (a.y - y) - (a.x - x) * (c.y - y)) / area;
+    const double w = 1.0 - u - v;
+    if (u < 0 || v < 0 || w < 0) continue;
+    const double z = u * a.z + v * b.z + w * c.z;
+    if (!best || z > *best) best = z;
+  }
+  return best;
+}
+
+TEST(MouthInterior, StaysBehindTheFaceSurface) {
+  // The cavity is wider and deeper than the lip opening; where the face surface covers a mouth
+  // vertex the vertex must be behind it, or it shows through the skin as a dark patch.
+  const Avatar a = small_avatar(true);
+  ASSERT_TRUE(a.mouth.has_value());
+  int covered = 0;
+  for (const glm::vec3& p : a.mouth->mesh.positions)
+    if (const auto z = front_depth(a.mesh, p.x, p.y)) {
+      ++covered;
+      EXPECT_LE(p.z, *z - 0.3 + 1e-4) << "mouth vertex at " << p.x << ", " << p.y;
+    }
+  EXPECT_GT(covered, 20);  // the check really runs over the cheeks and chin
 }
 
 }  // namespace
