@@ -19,7 +19,13 @@ pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec l
 add_executable(kiosk_media_tests mp4_writer_test.cpp audio_player_test.cpp)
 target_link_libraries(kiosk_media_tests PRIVATE kiosk_media PkgConfig::FFMPEG_PROBE opencv_videoio GTest::gtest_main likeness_warnings)
 target_compile_definitions(kiosk_media_tests PRIVATE ${LIKENESS_TEST_DEFINES})
-likeness_discover_tests(kiosk_media_tests LABELS unit)
+# Under LeakSanitizer, libdbus (which SDL's audio start-up loads) keeps a buffer for the life of
+# the process: suppressed by name (tests/support/lsan.supp), everything else still reported.
+set(media_test_env "")
+if(LIKENESS_SANITIZE)
+  set(media_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp")
+endif()
+likeness_discover_tests(kiosk_media_tests LABELS unit ENVIRONMENT "${media_test_env}")
 
 # kiosk/playback on Xvfb: the audio clock (SDL's disk driver) drives the shown frames.
 add_executable(kiosk_playback_tests live_playback_test.cpp)
