@@ -36,11 +36,11 @@ void synthesize_texture(cv::Mat& image, const cv::Mat& known_in, const cv::Mat& 
         for (int dx = -half; dx <= half && whole; ++dx) whole = known[size_t(y + dy) * size_t(w) + size_t(x + dx)] != 0;
       if (whole) candidates.push_back(y * w + x);
     }
-  std::vector<int> todo;
+  std::vector<int> unfilled;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      if (fill.at<uint8_t>(y, x)) todo.push_back(y * w + x);
-  if (todo.empty()) return;
+      if (fill.at<uint8_t>(y, x)) unfilled.push_back(y * w + x);
+  if (unfilled.empty()) return;
   if (candidates.empty()) throw Error("texture synthesis: no source window is fully known (region too small)");
 
   const double sigma = settings.window / 6.4;
@@ -63,18 +63,18 @@ void synthesize_texture(cv::Mat& image, const cv::Mat& known_in, const cv::Mat& 
       }
     return n;
   };
-  while (!todo.empty()) {
+  while (!unfilled.empty()) {
     // The next layer: unknown pixels touching known ones, most known neighbours first.
     std::vector<std::pair<int, int>> layer;
-    for (int p : todo)
+    for (int p : unfilled)
       if (const int n = neighbours_known(p); n > 0) layer.emplace_back(-n, p);
     if (layer.empty()) {
       // An unknown island with no known pixel near it: seed it from a random candidate.
-      const int p = todo.front();
+      const int p = unfilled.front();
       const int c = candidates[std::uniform_int_distribution<size_t>(0, candidates.size() - 1)(rng)];
       for (int k = 0; k < 3; ++k) rgb[size_t(p) * 3 + size_t(k)] = rgb[size_t(c) * 3 + size_t(k)];
       known[size_t(p)] = 1;
-      todo.erase(todo.begin());
+      unfilled.erase(unfilled.begin());
       continue;
     }
     std::sort(layer.begin(), layer.end());
@@ -116,7 +116,7 @@ void synthesize_texture(cv::Mat& image, const cv::Mat& known_in, const cv::Mat& 
       for (int k = 0; k < 3; ++k) rgb[size_t(p) * 3 + size_t(k)] = rgb[size_t(chosen) * 3 + size_t(k)];
       known[size_t(p)] = 1;
     }
-    std::erase_if(todo, [&](int p) { return known[size_t(p)] != 0; });
+    std::erase_if(unfilled, [&](int p) { return known[size_t(p)] != 0; });
   }
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
