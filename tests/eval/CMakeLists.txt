@@ -28,7 +28,7 @@ set(_out ${PROJECT_BINARY_DIR}/test-output/eval/cli)
 set(_models ${PROJECT_SOURCE_DIR}/avatar/models/grid-s1)
 file(MAKE_DIRECTORY ${_out}/empty/video ${_out}/empty/align)
 # One clip whose files pair up (the video is never opened: the model fails first).
-file(WRITE ${_out}/one/video/bbaf2n.mp4 "placeholder")
+file(WRITE ${_out}/one/video/bbaf2n.mp4 "not a video: these tests stop before any clip is read")
 file(WRITE ${_out}/one/align/bbaf2n.align "0 10000 sil\n10000 20000 bin\n20000 30000 blue\n30000 40000 at\n40000 50000 f\n50000 60000 two\n60000 70000 now\n70000 75000 sil\n")
 function(likeness_eval_failure name regex)
   add_test(NAME cli.eval_${name} COMMAND ${_expect} "${regex}" -- ${ARGN})
