@@ -61,3 +61,12 @@ target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG
 add_library(kiosk_playback playback/live_playback.cpp)
 target_include_directories(kiosk_playback PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_playback PUBLIC likeness_app kiosk_window avatar_audio PRIVATE kiosk_media glfw likeness_warnings)
+
+# ui/: the interactive tools' windows (CPU-drawn canvas presented through the swapchain) and
+# their window-free editing logic (points editor, calibration windows).
+add_library(kiosk_ui ui/canvas_window.cpp ui/points_editor.cpp)
+target_include_directories(kiosk_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kiosk_ui PUBLIC kiosk_window avatar_photo avatar_mesh ${OpenCV_LIBS} PRIVATE glfw likeness_warnings)
+# likeness points: the feature-point editor for `likeness build --points`.
+target_sources(likeness PRIVATE cli/cmd_points.cpp)
+target_link_libraries(likeness PRIVATE kiosk_ui)

@@ -14,5 +14,6 @@ void add_plot_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_say_command(CLI::App& app);
+void add_points_command(CLI::App& app);
 
 }  // namespace likeness::cli
