@@ -19,7 +19,11 @@ add_library(calib
   pictures.cpp
   manual_solve.cpp
   camera_capture.cpp
-  surface_export.cpp)
+  surface_export.cpp
+  checkerboard.cpp
+  intrinsics_sim.cpp
+  projector_intrinsics.cpp
+  intrinsics_file.cpp)
 target_include_directories(calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(calib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(calib PUBLIC avatar_mesh avatar_common Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}

@@ -6,6 +6,7 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "calib/json_fields.h"
 
 namespace likeness::calib {
 namespace {
@@ -17,46 +18,6 @@ json vec(const Eigen::VectorXd& v) {
   for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
   return a;
 }
-
-// Field access that names the file and the field in every error.
-struct Reader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw Error(source + ": field '" + field + "' " + what);
-  }
-  const json& at(const json& j, const std::string& key, const std::string& path) const {
-    if (!j.is_object() || !j.contains(key)) fail(path + key, "is missing");
-    return j.at(key);
-  }
-  double number(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_number()) fail(path + key, "is not a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(path + key, "is not finite");
-    return d;
-  }
-  int integer(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_number_integer()) fail(path + key, "is not an integer");
-    return v.get<int>();
-  }
-  std::string text(const json& j, const std::string& key, const std::string& path) const {
-    const json& v = at(j, key, path);
-    if (!v.is_string()) fail(path + key, "is not a string");
-    return v.get<std::string>();
-  }
-  Eigen::VectorXd vector(const json& v, int n, const std::string& field) const {
-    if (!v.is_array() || int(v.size()) != n) fail(field, "is not an array of " + std::to_string(n) + " numbers");
-    Eigen::VectorXd out(n);
-    for (int i = 0; i < n; ++i) {
-      if (!v[size_t(i)].is_number() || !std::isfinite(v[size_t(i)].get<double>()))
-        fail(field, "has an entry that is not a finite number");
-      out[i] = v[size_t(i)].get<double>();
-    }
-    return out;
-  }
-};
 
 }  // namespace
 
@@ -115,7 +76,7 @@ Calibration parse_calibration(const std::string& text, const std::string& source
   } catch (const json::parse_error& e) {
     throw Error(source + ": not a calibration file (JSON error at byte " + std::to_string(e.byte) + ")");
   }
-  const Reader rd{source};
+  const FieldReader rd{source};
   if (!j.is_object() || !j.contains("format") || j["format"] != "likeness-calibration")
     throw Error(source + ": not a likeness calibration file (no \"format\": \"likeness-calibration\")");
   const int version = rd.integer(j, "version", "");

@@ -62,10 +62,7 @@ SimRig make_sim_rig(const SimSettings& settings, const Surface& surface) {
   return rig;
 }
 
-SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, const Surface& surface,
-                            const GrayCode& code) {
-  if (code.width != rig.projector.intrinsics.width || code.height != rig.projector.intrinsics.height)
-    throw Error("simulate: the Gray code is not for this projector's resolution");
+SimCapture simulate_geometry(const SimRig& rig, const Surface& surface) {
   SimCapture cap;
   const auto& cam = rig.camera;
   const auto& proj = rig.projector;
@@ -104,6 +101,14 @@ SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, cons
     }
   }
   cap.shade = shade;
+  return cap;
+}
+
+SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, const Surface& surface,
+                            const GrayCode& code) {
+  if (code.width != rig.projector.intrinsics.width || code.height != rig.projector.intrinsics.height)
+    throw Error("simulate: the Gray code is not for this projector's resolution");
+  SimCapture cap = simulate_geometry(rig, surface);
   cv::RNG rng(settings.seed);
   cap.frames.reserve(size_t(code.frame_count()));
   for (int i = 0; i < code.frame_count(); ++i) cap.frames.push_back(render_camera_frame(settings, cap, code.frame(i), rng));

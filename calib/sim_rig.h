@@ -54,6 +54,11 @@ struct SimCapture {
   SurfaceView camera_view;      // the surface as the camera sees it (exact refraction)
 };
 
+// The capture's geometry without frames: what each camera pixel sees, which projector pixel
+// lights it and how much light it returns (callers may scale `shade`, e.g. by a target's albedo,
+// before rendering frames with render_camera_frame).
+SimCapture simulate_geometry(const SimRig& rig, const Surface& surface);
+
 // Renders the whole Gray-code sequence; deterministic for a given settings.seed.
 SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, const Surface& surface,
                             const GrayCode& code);

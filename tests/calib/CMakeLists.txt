@@ -40,3 +40,9 @@ add_test(NAME cli.calib_simulate_json
   COMMAND sh -c "mkdir -p ${out} && ${likeness} calib simulate --preset nominal --json ${out}/nominal.json --out ${out}/sim && for k in decode_valid gross_errors corr_rms_px reproj_rms_px misreg_px '\"quality\": \"good\"'; do grep -q \"$k\" ${out}/nominal.json || { echo missing $k; exit 1; }; done && ${likeness} calib verify --calibration ${out}/sim/calibration.json -o ${out}/verify.png --simulated nominal && ${likeness} calib export-surface --out ${out}/surface --spacing 2")
 add_test(NAME cli.calib_help COMMAND sh -c "${likeness} calib --help && ${likeness} calib simulate --help && ${likeness} calib verify --help && ${likeness} calib manual --help && ${likeness} calib export-surface --help")
 set_tests_properties(cli.calib_simulate_json cli.calib_help PROPERTIES LABELS "cli")
+
+# Projector intrinsics (Moreno-Taubin) on the simulated checkerboard bench: about 10 s debug.
+add_executable(calib_intrinsics_tests projector_intrinsics_test.cpp)
+target_link_libraries(calib_intrinsics_tests PRIVATE calib GTest::gtest_main likeness_warnings)
+target_compile_definitions(calib_intrinsics_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(calib_intrinsics_tests LABELS cpu)
