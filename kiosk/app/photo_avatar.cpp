@@ -10,11 +10,6 @@
 namespace likeness::app {
 namespace {
 
-// Linear colours. The cavity is not black: a real mouth's shadowed tongue and palate read as a
-// dark red-brown, and pure black looks like a hole in the picture.
-const glm::vec4 kCavity{0.045f, 0.012f, 0.010f, 1.0f};
-const glm::vec4 kTeeth{0.80f, 0.76f, 0.66f, 1.0f};
-
 const float* field_at(const motion::Basis& b, uint32_t field, uint32_t vertex) {
   return &b.fields_xyz[(size_t(field) * b.vertex_count + vertex) * 3];
 }
@@ -29,19 +24,9 @@ engine::MouthGeometry mouth_geometry(const photo::MouthInterior& mouth, const mo
                 std::to_string(m.vertex_count()));
   if (b.field_count() > face_basis.field_count() || photo::kChinVertex >= face_basis.vertex_count)
     throw Error("mouth interior: its basis does not belong to this face's basis");
-  // Teeth are unlit: shading them by hand, darker toward the corners of the arch where the
-  // cheeks shadow them, keeps a smile from reading as one flat block.
-  std::vector<float> teeth_shade(m.vertex_count(), 0.0f);  // 0: not a tooth
-  for (const char* set : {"upper_teeth", "lower_teeth"}) {
-    const auto it = m.vertex_sets.find(set);
-    if (it == m.vertex_sets.end() || it->second.empty()) continue;
-    float lo = 1e30f, hi = -1e30f;
-    for (uint32_t v : it->second) lo = std::min(lo, m.positions[v].x), hi = std::max(hi, m.positions[v].x);
-    for (uint32_t v : it->second) {
-      const float side = hi > lo ? std::abs(2.0f * (m.positions[v].x - lo) / (hi - lo) - 1.0f) : 0.0f;
-      teeth_shade[v] = 1.0f - 0.55f * side * side;
-    }
-  }
+  // Teeth, gums and cavity are unlit: their shading is made with the geometry (tooth gaps, gum
+  // line, darkening toward the back; photo::mouth_interior_colours).
+  const std::vector<glm::vec3> colours = photo::mouth_interior_colours(mouth);
   engine::MouthGeometry g;
   g.vertices.resize(m.vertex_count());
   for (uint32_t v = 0; v < m.vertex_count(); ++v) {
@@ -65,7 +50,7 @@ engine::MouthGeometry mouth_geometry(const photo::MouthInterior& mouth, const mo
     out.position = m.positions[v];
     out.anchor = photo::kChinVertex;
     out.weight = float(w);
-    out.color = teeth_shade[v] > 0.0f ? glm::vec4(glm::vec3(kTeeth) * teeth_shade[v], 1.0f) : kCavity;
+    out.color = glm::vec4(colours[v], 1.0f);
   }
   for (const auto& t : m.triangles) g.indices.insert(g.indices.end(), t.begin(), t.end());
   return g;

@@ -12,8 +12,8 @@ namespace likeness::app {
 AvatarAssets assets_from_avatar(const photo::Avatar& avatar);
 
 // The mouth interior as the mouth pass wants it: every vertex anchored to the face vertex its
-// motion copies (photo::kChinVertex) with the share of that motion it takes, and coloured by the
-// set it belongs to (a dark cavity, off-white teeth).
+// motion copies (photo::kChinVertex) with the share of that motion it takes, and coloured by
+// photo::mouth_interior_colours (cavity, shaded teeth with gaps, gums).
 engine::MouthGeometry mouth_geometry(const photo::MouthInterior& mouth, const motion::Basis& face_basis);
 
 }  // namespace likeness::app

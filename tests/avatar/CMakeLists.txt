@@ -14,3 +14,9 @@ add_executable(photo_avatar_golden_tests photo_avatar_golden_test.cpp)
 target_link_libraries(photo_avatar_golden_tests PRIVATE likeness_test_support likeness_photo_app avatar_capture
                       GTest::gtest_main likeness_warnings)
 likeness_discover_tests(photo_avatar_golden_tests LABELS vulkan golden ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
+
+# The mouth interior's procedural teeth and gums on a planted face (geometry and colours).
+add_executable(mouth_teeth_tests mouth_teeth_test.cpp)
+target_compile_definitions(mouth_teeth_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+target_link_libraries(mouth_teeth_tests PRIVATE avatar_photo GTest::gtest_main likeness_warnings)
+likeness_discover_tests(mouth_teeth_tests LABELS unit cpu)
