@@ -64,9 +64,10 @@ target_link_libraries(kiosk_playback PUBLIC likeness_app kiosk_window avatar_aud
 
 # ui/: the interactive tools' windows (CPU-drawn canvas presented through the swapchain) and
 # their window-free editing logic (points editor, calibration windows).
-add_library(kiosk_ui ui/canvas_window.cpp ui/points_editor.cpp)
+add_library(kiosk_ui ui/canvas_window.cpp ui/points_editor.cpp ui/landmark_editor.cpp ui/capture_solve.cpp)
 target_include_directories(kiosk_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kiosk_ui PUBLIC kiosk_window avatar_photo avatar_mesh ${OpenCV_LIBS} PRIVATE glfw likeness_warnings)
-# likeness points: the feature-point editor for `likeness build --points`.
-target_sources(likeness PRIVATE cli/cmd_points.cpp)
+target_link_libraries(kiosk_ui PUBLIC kiosk_window avatar_photo avatar_mesh calib ${OpenCV_LIBS} PRIVATE glfw likeness_warnings)
+# likeness points: the feature-point editor for `likeness build --points`; likeness calib
+# manual-window and capture: the calibration windows on the projector's monitor.
+target_sources(likeness PRIVATE cli/cmd_points.cpp cli/cmd_calib_window.cpp)
 target_link_libraries(likeness PRIVATE kiosk_ui)

@@ -329,6 +329,8 @@ void add_calib_command(CLI::App& app) {
   add_verify(*cmd);
   add_manual(*cmd);
   add_export_surface(*cmd);
+  add_calib_manual_window(*cmd);
+  add_calib_capture(*cmd);
 }
 
 }  // namespace likeness::cli

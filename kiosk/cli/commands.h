@@ -15,5 +15,8 @@ void add_eval_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_say_command(CLI::App& app);
 void add_points_command(CLI::App& app);
+// `calib manual-window` and `calib capture` (cmd_calib_window.cpp), registered by add_calib_command.
+void add_calib_manual_window(CLI::App& calib_cmd);
+void add_calib_capture(CLI::App& calib_cmd);
 
 }  // namespace likeness::cli

@@ -56,6 +56,11 @@ CanvasWindow::CanvasWindow(const window::WindowOptions& options)
   glfwSetWindowRefreshCallback(w, on_refresh);
   glfwSetWindowCloseCallback(w, on_close);
   last_size_ = size();
+  // Where the pointer is before any motion (a press with no motion before it uses this; GLFW
+  // also reports the position when the pointer enters the window).
+  double wx = 0, wy = 0;
+  glfwGetCursorPos(w, &wx, &wy);
+  to_canvas(wx, wy, cursor_x_, cursor_y_);
   push({UiEvent::Type::Resized});  // the first picture
 }
 
@@ -98,11 +103,8 @@ void CanvasWindow::on_mouse_button(GLFWwindow* window, int button, int action, i
   CanvasWindow* self = from(window);
   if (!self || (action != GLFW_PRESS && action != GLFW_RELEASE)) return;
   self->mods_ = mods;
-  // Where the pointer is now: a press without a motion before it (the pointer was already
-  // there when the window appeared) must not use a stale position.
-  double wx = 0, wy = 0;
-  glfwGetCursorPos(window, &wx, &wy);
-  self->to_canvas(wx, wy, self->cursor_x_, self->cursor_y_);
+  // The position of the last motion event, not glfwGetCursorPos: that asks the X server where
+  // the pointer is now, which is later than this press when events arrive in a batch.
   self->push(mouse_event(action == GLFW_PRESS ? UiEvent::Type::MouseDown : UiEvent::Type::MouseUp, self->cursor_x_,
                          self->cursor_y_, mods, button_index(button)));
 }

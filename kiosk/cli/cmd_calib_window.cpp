@@ -1,0 +1,331 @@
+// likeness calib manual-window and likeness calib capture: the calibration paths that need the
+// projector's output, as windows on its monitor (kiosk/ui). Bad input (files, monitor, camera)
+// is refused before a window opens.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "avatar/common/error.h"
+#include "avatar/mesh/mesh.h"
+#include "calib/calibration_file.h"
+#include "calib/camera_capture.h"
+#include "calib/gray_code.h"
+#include "calib/manual_solve.h"
+#include "calib/pictures.h"
+#include "calib/refraction.h"
+#include "calib/sim_rig.h"
+#include "calib/simulate.h"
+#include "calib/surface.h"
+#include "calib/surface_view.h"
+#include "kiosk/cli/commands.h"
+#include "kiosk/ui/canvas_window.h"
+#include "kiosk/ui/capture_solve.h"
+#include "kiosk/ui/landmark_editor.h"
+
+namespace likeness::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+calib::Surface load_calib_surface(const std::string& mesh_path) {
+  return calib::load_surface(mesh_path.empty() ? mesh::prototype_mesh_path() : fs::path(mesh_path));
+}
+
+void parse_wxh(const std::string& text, int& w, int& h, const char* what) {
+  if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw Error(std::string(what) + " '" + text + "' is not WIDTHxHEIGHT (16 to 8192)");
+}
+
+window::MonitorInfo monitor_at(uint32_t index) {
+  const auto monitors = window::list_monitors();
+  if (index >= monitors.size())
+    throw Error("monitor " + std::to_string(index) + " does not exist (" + std::to_string(monitors.size()) +
+                " connected; likeness info lists them)");
+  return monitors[index];
+}
+
+window::WindowOptions projector_window(uint32_t monitor, int width, int height, bool windowed, const std::string& title) {
+  window::WindowOptions wo;
+  wo.fullscreen = !windowed;
+  wo.monitor = monitor;
+  wo.width = uint32_t(width);
+  wo.height = uint32_t(height);
+  wo.title = title;
+  wo.resizable = false;
+  return wo;
+}
+
+}  // namespace
+
+void add_calib_manual_window(CLI::App& calib_cmd) {
+  struct Options {
+    std::string output, mesh, intrinsics, landmarks, save_landmarks, model = "apparent", name = "projector", size;
+    double fov = 30.0;
+    uint32_t monitor = 0;
+    bool free_focal = false, free_centre = false, windowed = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = calib_cmd.add_subcommand(
+      "manual-window",
+      "The manual path on the projector: drag landmarks onto the physical face over the live wireframe; "
+      "Enter accepts (<= 1.0 px RMS) and writes the calibration");
+  cmd->add_option("-o,--output", o->output, "calibration.json to write when accepted")->required();
+  cmd->add_option("--monitor", o->monitor, "The projector's monitor (fullscreen there)")->capture_default_str();
+  cmd->add_option("--projector", o->size, "Projector output resolution WxH; default: the monitor's mode");
+  cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
+  cmd->add_option("--fov", o->fov, "Vertical field of view guess, degrees (focal length when not solved)")
+      ->capture_default_str()->check(CLI::Range(5.0, 120.0));
+  cmd->add_option("--intrinsics", o->intrinsics,
+                  "Start from this calibration: its intrinsics, glass and pose (e.g. last session's)");
+  cmd->add_option("--landmarks", o->landmarks, "Start from these landmarks (likeness-landmarks 1) instead of the "
+                                               "first estimate's projection");
+  cmd->add_option("--save-landmarks", o->save_landmarks, "Also write the accepted landmarks (likeness-landmarks 1)");
+  cmd->add_option("--model", o->model, "Glass model: apparent, exact, ignore")->capture_default_str();
+  cmd->add_option("--name", o->name, "Projector model name recorded in the file")->capture_default_str();
+  cmd->add_flag("--free-focal", o->free_focal, "Solve the focal length too");
+  cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
+  cmd->add_flag("--windowed", o->windowed, "A window of the projector's size instead of fullscreen (trying it on a desktop)");
+  cmd->footer(
+      "Mouse: drag a cross onto its feature on the face (hold Shift: 1/4 speed). Keys: arrows nudge 1 px\n"
+      "(Shift: 0.25 px), n snap to the current solve, Tab / Shift+Tab next / previous landmark, z or Ctrl+Z\n"
+      "undo, Enter accept, Esc quit without writing.\n"
+      "Example: likeness calib manual-window --monitor 1 -o calibration.json");
+  cmd->callback([o] {
+    const calib::Surface surface = load_calib_surface(o->mesh);
+    calib::ManualOptions mo;
+    mo.model = calib::parse_glass_model(o->model);
+    mo.free_focal = o->free_focal;
+    mo.free_centre = o->free_centre;
+    std::vector<calib::Landmark> landmarks;
+    if (!o->landmarks.empty()) landmarks = calib::load_landmarks(o->landmarks);
+
+    const window::MonitorInfo monitor = monitor_at(o->monitor);
+    int width = monitor.width, height = monitor.height;
+    if (!o->size.empty()) parse_wxh(o->size, width, height, "--projector");
+    calib::Intrinsics in;
+    calib::GlassFront glass;
+    std::optional<calib::Pose> start;
+    if (!o->intrinsics.empty()) {
+      const calib::Calibration prior = calib::load_calibration(o->intrinsics);
+      in = prior.projector.intrinsics;
+      glass = prior.glass;
+      if (prior.surface_hash == surface.hash) start = prior.projector.pose;  // another surface: its pose means nothing here
+      if (o->size.empty()) {
+        width = in.width;
+        height = in.height;
+      }
+      if (in.width != width || in.height != height)
+        throw Error("'" + o->intrinsics + "' is for a " + std::to_string(in.width) + "x" + std::to_string(in.height) +
+                    " output, not " + std::to_string(width) + "x" + std::to_string(height));
+    } else {
+      in = ui::intrinsics_from_fov(width, height, o->fov);
+    }
+    if (!o->windowed && (width != monitor.width || height != monitor.height))
+      throw Error("the projector output " + std::to_string(width) + "x" + std::to_string(height) + " is not monitor " +
+                  std::to_string(o->monitor) + "'s mode (" + std::to_string(monitor.width) + "x" +
+                  std::to_string(monitor.height) + "): fullscreen pixels would not be projector pixels (use --windowed "
+                  "to try it in a window)");
+    ui::LandmarkEditor editor(surface, in, glass, mo, start ? *start : ui::initial_projector_pose(surface, in), o->output,
+                              o->name, landmarks);
+
+    ui::CanvasWindow window(projector_window(o->monitor, width, height, o->windowed, "likeness calib manual-window"));
+    bool dirty = true, announced = false, accepted = false, quit = false;
+    while (!quit) {
+      for (const ui::UiEvent& e : window.wait_events(dirty ? 0.0 : 0.5)) {
+        const auto command = editor.handle(e);
+        if (command == ui::LandmarkEditor::Command::Accepted) accepted = quit = true;
+        if (command == ui::LandmarkEditor::Command::Quit) quit = true;
+        if (e.type == ui::UiEvent::Type::KeyDown && e.key == ui::Key::Enter && !accepted) {
+          std::printf("%s\n", editor.message().c_str());  // the refusal's reason, for the terminal too
+          std::fflush(stdout);
+        }
+        dirty = true;
+        if (quit) break;
+      }
+      if (quit) break;
+      if (dirty && window.present(editor.draw())) {
+        dirty = false;
+        if (!announced) {
+          std::printf("window ready: %dx%d on monitor %u, %zu landmarks\n", width, height, o->monitor,
+                      editor.session().landmarks().size());
+          std::fflush(stdout);
+          announced = true;
+        }
+      }
+    }
+    if (!accepted) {
+      std::fprintf(stderr, "likeness: quit without accepting; %s was not written\n", o->output.c_str());
+      return;
+    }
+    if (!o->save_landmarks.empty()) calib::save_landmarks(editor.session().landmarks(), o->save_landmarks);
+    std::printf("%s\n", editor.message().c_str());
+  });
+}
+
+void add_calib_capture(CLI::App& calib_cmd) {
+  struct Options {
+    std::string camera = "0", camera_model, simulated, intrinsics, model = "apparent", name = "projector", out, size, mesh;
+    double fov = 30.0, exposure = -6, gain = 0;
+    int latency_ms = 150, discard = 2;
+    uint32_t monitor = 0;
+    bool free_focal = false, free_centre = false, windowed = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = calib_cmd.add_subcommand(
+      "capture", "The automatic path: Gray-code patterns fullscreen on the projector, grabbed by a camera, decoded "
+                 "and solved; writes the calibration like `calib simulate --out`");
+  cmd->add_option("--camera", o->camera, "Camera index, device path, or a video file of a capture")->capture_default_str();
+  auto* model_opt = cmd->add_option("--camera-model", o->camera_model,
+                                    "The camera's model and pose relative to the block (a calibration file whose "
+                                    "projector entry is the camera)");
+  auto* sim_opt = cmd->add_option("--simulated", o->simulated,
+                                  "Use the simulated rig of this preset (nominal, harsh, ...) for the camera's model, "
+                                  "the projector's intrinsics and the glass (a recorded simulated capture)");
+  model_opt->excludes(sim_opt);
+  cmd->add_option("--monitor", o->monitor, "The projector's monitor (fullscreen there)")->capture_default_str();
+  cmd->add_option("--projector", o->size, "Projector resolution WxH; default: the monitor's mode (simulated: the preset's)");
+  cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
+  cmd->add_option("--intrinsics", o->intrinsics, "Projector intrinsics and glass from this calibration file");
+  cmd->add_option("--fov", o->fov, "Vertical field of view guess, degrees, without --intrinsics")
+      ->capture_default_str()->check(CLI::Range(5.0, 120.0));
+  cmd->add_option("--model", o->model, "Glass model of the solve: apparent, exact, ignore")->capture_default_str();
+  cmd->add_flag("--free-focal", o->free_focal, "Solve the focal length too");
+  cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
+  cmd->add_option("--latency-ms", o->latency_ms, "Wait after each pattern is on screen (display + projector)")
+      ->capture_default_str()->check(CLI::Range(0, 5000));
+  cmd->add_option("--discard", o->discard, "Camera frames dropped per pattern (buffered from before it changed)")
+      ->capture_default_str()->check(CLI::Range(0, 30));
+  cmd->add_option("--exposure", o->exposure, "Locked camera exposure (backend units)")->capture_default_str();
+  cmd->add_option("--gain", o->gain, "Locked camera gain")->capture_default_str();
+  cmd->add_option("--name", o->name, "Projector model name recorded in the file")->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder for calibration.json, warp.warp, residuals.png, coverage.png")->required();
+  cmd->add_flag("--windowed", o->windowed, "A window of the projector's size instead of fullscreen");
+  cmd->footer(
+      "Esc during the capture cancels it (nothing is written). A capture graded low writes the pictures but not\n"
+      "calibration.json (an earlier one is kept).\n"
+      "Example: likeness calib capture --camera 0 --camera-model camera.json --monitor 1 --out rig/");
+  cmd->callback([o] {
+    if (o->camera_model.empty() && o->simulated.empty())
+      throw Error("the camera's model is needed to know what it sees: give --camera-model FILE (or --simulated PRESET "
+                  "for a simulated capture)");
+    const calib::Surface surface = load_calib_surface(o->mesh);
+    calib::CameraSettings cs;
+    cs.device = o->camera;
+    cs.exposure = o->exposure;
+    cs.gain = o->gain;
+    cs.projector_latency = std::chrono::milliseconds(o->latency_ms);
+    cs.discard_frames = o->discard;
+    calib::CameraCapture camera(cs);  // a missing camera fails here, before the display is asked anything
+    std::printf("%s\n", camera.describe().c_str());
+    const window::MonitorInfo monitor = monitor_at(o->monitor);
+    calib::SolveOptions solve;
+    solve.model = calib::parse_glass_model(o->model);
+    solve.free_focal = o->free_focal;
+    solve.free_centre = o->free_centre;
+
+    // The camera's view of the surface, the projector's intrinsics and the glass.
+    calib::SurfaceView camera_view;
+    calib::Intrinsics in;
+    calib::GlassFront glass;
+    std::optional<calib::SimRig> rig;
+    std::optional<calib::SimCapture> truth;
+    int width = monitor.width, height = monitor.height;
+    if (!o->simulated.empty()) {
+      calib::SimSettings s = calib::SimSettings::preset(o->simulated);
+      if (!o->size.empty()) parse_wxh(o->size, s.projector_width, s.projector_height, "--projector");
+      width = s.projector_width;
+      height = s.projector_height;
+      rig = calib::make_sim_rig(s, surface);
+      truth = calib::simulate_geometry(*rig, surface);
+      camera_view = truth->camera_view;
+      in = rig->projector.intrinsics;
+      glass = rig->glass;
+    } else {
+      const calib::Calibration camera = calib::load_calibration(o->camera_model);
+      calib::check_matches(camera, surface.hash, camera.output_width(), camera.output_height(), o->camera_model);
+      const calib::Device cam = camera.projector;
+      const calib::GlassFront cam_glass = camera.glass;
+      camera_view = calib::view_surface(surface, cam.intrinsics.width, cam.intrinsics.height, cam.pose.centre(),
+                                        [&](const calib::Vec3& x, calib::Vec2& p) {
+                                          return calib::project_through_glass(cam, cam_glass, x, p);
+                                        });
+      glass = camera.glass;
+      if (!o->size.empty()) parse_wxh(o->size, width, height, "--projector");
+      in = ui::intrinsics_from_fov(width, height, o->fov);
+    }
+    if (!o->intrinsics.empty()) {
+      const calib::Calibration prior = calib::load_calibration(o->intrinsics);
+      if (prior.output_width() != width || prior.output_height() != height)
+        throw Error("'" + o->intrinsics + "' is for a " + std::to_string(prior.output_width()) + "x" +
+                    std::to_string(prior.output_height()) + " projector, not " + std::to_string(width) + "x" +
+                    std::to_string(height));
+      in = prior.projector.intrinsics;
+      if (rig) glass = prior.glass;
+    }
+    if (!o->windowed && rig && (width != monitor.width || height != monitor.height))
+      std::fprintf(stderr, "likeness: note: the %dx%d patterns are shown scaled on the %dx%d monitor (simulated capture)\n",
+                   width, height, monitor.width, monitor.height);
+    else if (!o->windowed && (width != monitor.width || height != monitor.height))
+      throw Error("the projector resolution " + std::to_string(width) + "x" + std::to_string(height) +
+                  " is not monitor " + std::to_string(o->monitor) + "'s mode (" + std::to_string(monitor.width) + "x" +
+                  std::to_string(monitor.height) + ")");
+
+    const calib::GrayCode code(width, height);
+    std::vector<cv::Mat> patterns;
+    for (int i = 0; i < code.frame_count(); ++i) {
+      cv::Mat rgba;
+      cv::cvtColor(code.frame(i), rgba, cv::COLOR_GRAY2RGBA);
+      patterns.push_back(rgba);
+    }
+
+    std::vector<cv::Mat> frames;
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+      ui::CanvasWindow window(projector_window(o->monitor, width, height, o->windowed, "likeness calib capture"));
+      size_t shown = 0;
+      frames = camera.capture(patterns, [&](const cv::Mat& pattern) {
+        for (const ui::UiEvent& e : window.wait_events(0.0))
+          if ((e.type == ui::UiEvent::Type::KeyDown && e.key == ui::Key::Escape) || e.type == ui::UiEvent::Type::Close)
+            throw Error("capture cancelled at pattern " + std::to_string(shown + 1) + " of " +
+                        std::to_string(patterns.size()) + "; nothing was written");
+        if (!window.present_and_wait(pattern))
+          throw Error("the projector window could not show pattern " + std::to_string(shown + 1));
+        ++shown;
+      });
+    }
+    const double capture_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("captured %zu frames (%dx%d patterns) in %.1f s\n", frames.size(), width, height, capture_s);
+
+    const auto t1 = std::chrono::steady_clock::now();
+    const ui::CaptureSolve r = ui::solve_capture(frames, code, camera_view, in, glass, solve);
+    const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    std::printf("decode: %.1f%% of lit pixels valid; solve (%s): %zu correspondences, %d inliers, reprojection RMS %.3f px "
+                "(%.2f s)\n",
+                100 * r.decode_valid_share, o->model.c_str(), r.correspondences.size(), r.solve.inliers, r.solve.rms_px,
+                solve_s);
+    if (rig)
+      std::printf("against the simulated truth: misregistration %.4f px\n",
+                  calib::misregistration_px(*truth, rig->projector, r.solve.projector, rig->glass, solve.model));
+    std::printf("quality: %s\n", r.quality.grade.c_str());
+    for (const auto& reason : r.quality.reasons) std::printf("  - %s\n", reason.c_str());
+    const calib::Calibration c = ui::capture_calibration(r, surface, glass, solve.model, o->name);
+    const fs::path dir(o->out);
+    if (!r.quality.good) {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      calib::save_picture(calib::coverage_map(frames[0], r.decode), dir / "coverage.png");
+      throw Error("the capture is graded low (reasons above); " + (dir / "calibration.json").string() +
+                  " was not written (coverage.png shows what decoded)");
+    }
+    ui::write_capture_outputs(r, c, surface, frames[0], dir);
+    std::printf("wrote %s: calibration.json warp.warp residuals.png coverage.png\n", dir.string().c_str());
+  });
+}
+
+}  // namespace likeness::cli
