@@ -12,6 +12,7 @@
 #include "engine/vk_check.h"
 #include "shaders/face_frag.spv.h"
 #include "shaders/face_vert.spv.h"
+#include "shaders/warp_face_space_vert.spv.h"
 #include "shared/face_params.h"
 
 namespace likeness::engine {
@@ -48,6 +49,41 @@ void check_texture(const TextureView& texture, uint32_t max_side, const std::str
     throw std::invalid_argument(what + " has " + std::to_string(texture.rgba.size()) + " bytes for " +
                                 std::to_string(texture.width) + "x" + std::to_string(texture.height) +
                                 " RGBA pixels");
+}
+
+// Per vertex: the rest surface's model x, y and the 2x2 Jacobian of its texture coordinates
+// with respect to model x, y (averaged over the vertex's triangles, each an affine map from its
+// corners' x, y to their uvs). Triangles seen edge-on along z (no area in x, y) carry no map.
+std::vector<float> rest_surface_lookup(const MotionModelData& model, const FaceMeshData& mesh) {
+  const size_t n = model.vertex_count;
+  std::vector<double> sum(4 * n, 0.0), weight(n, 0.0);
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+    const auto x = [&](int k) { return double(model.base_xyz[3 * i[k]]); };
+    const auto y = [&](int k) { return double(model.base_xyz[3 * i[k] + 1]); };
+    const auto u = [&](int k) { return double(mesh.uvs[2 * i[k]]); };
+    const auto v = [&](int k) { return double(mesh.uvs[2 * i[k] + 1]); };
+    const double ax = x(1) - x(0), ay = y(1) - y(0), bx = x(2) - x(0), by = y(2) - y(0);
+    const double det = ax * by - ay * bx;
+    if (std::abs(det) < 1e-12) continue;
+    const double au = u(1) - u(0), av = v(1) - v(0), bu = u(2) - u(0), bv = v(2) - v(0);
+    // [du/dx du/dy; dv/dx dv/dy] = [au bu; av bv] * inverse([ax bx; ay by]).
+    const double j[4] = {(au * by - bu * ay) / det, (av * by - bv * ay) / det,    // d/dx (u, v)
+                         (bu * ax - au * bx) / det, (bv * ax - av * bx) / det};   // d/dy (u, v)
+    const double w = std::abs(det);
+    for (uint32_t k : i) {
+      for (int c = 0; c < 4; ++c) sum[4 * k + size_t(c)] += w * j[c];
+      weight[k] += w;
+    }
+  }
+  std::vector<float> out(6 * n, 0.0f);
+  for (size_t k = 0; k < n; ++k) {
+    out[6 * k] = model.base_xyz[3 * k];
+    out[6 * k + 1] = model.base_xyz[3 * k + 1];
+    if (weight[k] > 0)
+      for (int c = 0; c < 4; ++c) out[6 * k + 2 + size_t(c)] = float(sum[4 * k + size_t(c)] / weight[k]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -87,6 +123,7 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
                                          "avatar_face_albedo");
   sampler_ = make_linear_sampler(context, "avatar_face_sampler");
   create_face_pipeline();
+  rest_lookup_ = rest_surface_lookup(*desc.model, desc.mesh);
   create_targets(settings.width, settings.height);
   composite_.bind_layer(layer_, nullptr);
 }
@@ -126,6 +163,101 @@ void AvatarRenderer::create_face_pipeline() {
   desc.color_format = kColorFormat;
   desc.depth_format = kDepthFormat;
   face_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_pipeline");
+}
+
+void AvatarRenderer::create_face_space(uint32_t size) {
+  check_size(size, size);
+  if (!rest_lookup_buffer_.get())
+    rest_lookup_buffer_ = uploader_.make_buffer(std::as_bytes(std::span(rest_lookup_)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                "avatar_face_space_lookup");
+  face_space_ = Image(context_,
+                      {size, size, kColorFormat,
+                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                       VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT},
+                      "avatar_face_space");
+  face_space_depth_ = Image(context_,
+                            {size, size, kDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                             VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT},
+                            "avatar_face_space_depth");
+  if (face_space_pipeline_) return;
+  const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_warp_face_space_vert, "warp_face_space_vert");
+  const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
+  const std::array<VkVertexInputBindingDescription, 3> bindings{{
+      {0, 16, VK_VERTEX_INPUT_RATE_VERTEX},  // deformed positions (compute output)
+      {1, 8, VK_VERTEX_INPUT_RATE_VERTEX},   // texture coordinates
+      {2, 24, VK_VERTEX_INPUT_RATE_VERTEX},  // rest x, y and the uv Jacobian
+  }};
+  const std::array<VkVertexInputAttributeDescription, 4> attributes{{
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {1, 1, VK_FORMAT_R32G32_SFLOAT, 0},
+      {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},
+      {3, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 8},
+  }};
+  MeshPipelineDesc desc;
+  desc.vertex = vert;
+  desc.fragment = frag;
+  desc.layout = face_layout_;
+  desc.bindings = bindings;
+  desc.attributes = attributes;
+  desc.samples = VK_SAMPLE_COUNT_1_BIT;
+  desc.color_format = kColorFormat;
+  desc.depth_format = kDepthFormat;
+  face_space_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_space_pipeline");
+}
+
+void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
+  if (!face_space_pipeline_) throw std::logic_error("record_face_space before create_face_space");
+  motion_.record(cmd, input.mode_weights, input.blend_weights);
+  const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkPipelineStageFlags2 depth_stages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  // Previous contents are discarded; the source stages order this after last frame's sampling.
+  transition_image(cmd, face_space_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | color_out,
+                   VK_ACCESS_2_NONE, color_out, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  transition_image(cmd, face_space_depth_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_stages, VK_ACCESS_2_NONE, depth_stages,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+  const VkExtent2D extent = face_space_.extent();
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = face_space_.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};  // no light where no face is
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = face_space_depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &rendering);
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_space_pipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_layout_, 0, 1, &face_descriptors_.set, 0,
+                          nullptr);
+  const gpu::FaceParams params{camera_.clip_from_model, input.light};
+  vkCmdPushConstants(cmd, face_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
+                     &params);
+  const std::array<VkBuffer, 3> buffers{motion_.deformed_positions(), uvs_.get(), rest_lookup_buffer_.get()};
+  const std::array<VkDeviceSize, 3> offsets{0, 0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 3, buffers.data(), offsets.data());
+  vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+  vkCmdEndRendering(cmd);
+  transition_image(cmd, face_space_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 void AvatarRenderer::check_size(uint32_t width, uint32_t height) const {

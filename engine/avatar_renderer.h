@@ -63,6 +63,17 @@ class AvatarRenderer {
   // New output size; the old targets are retired to `frames` (they may still be in flight).
   void resize(uint32_t width, uint32_t height, FrameRing& frames);
 
+  // Face space, for the projector's warp pass (engine/warp_pass.h): the animated face drawn over
+  // the rest surface's texture coordinates (shaders/warp_face_space.vert says how), into a
+  // size x size target; pixels no face triangle covers (the open mouth, the eye openings) stay
+  // black: the eyeball and mouth-interior passes are not drawn there. Call once before
+  // record_face_space(); throws std::invalid_argument for a size the device cannot make.
+  void create_face_space(uint32_t size);
+  // Runs the motion pass and draws face space; leaves face_space() in SHADER_READ_ONLY_OPTIMAL,
+  // written at COLOR_ATTACHMENT_OUTPUT (what WarpPass::record samples).
+  void record_face_space(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
+  const Image& face_space() const { return face_space_; }
+
   const Image& output() const { return output_; }
   VkExtent2D extent() const { return output_.extent(); }
   VkSampleCountFlagBits samples() const { return samples_; }
@@ -99,6 +110,10 @@ class AvatarRenderer {
   UniquePipeline face_pipeline_;
   Image color_msaa_, depth_, layer_, output_;
   Image background_;                    // the framed photo at the output size
+  std::vector<float> rest_lookup_;      // per vertex: rest x, y and d(u, v)/d(x, y) (face space)
+  Buffer rest_lookup_buffer_;
+  UniquePipeline face_space_pipeline_;
+  Image face_space_, face_space_depth_;
   mutable bool background_ready_ = false;  // rendered by the first frame after a (re)size
   FrameCamera camera_;
 };

@@ -1,6 +1,7 @@
 # kiosk: the product a venue runs. app/ glues the avatar's files to the engine; cli/ is the
 # `likeness` program; window/ holds the GLFW window and swapchain presenter.
 add_library(likeness_app app/scene.cpp app/avatar_scene.cpp app/prototype_avatar.cpp)
+target_sources(likeness_app PRIVATE app/face_space_projection.cpp)  # the avatar through the projector warp
 target_include_directories(likeness_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avatar_common avatar_synth PRIVATE likeness_warnings)
 
@@ -19,6 +20,9 @@ target_link_libraries(likeness PRIVATE likeness_app avatar_train avatar_synth CL
 set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # likeness calib (calib/): projector calibration for the engraved glass face.
 target_sources(likeness PRIVATE cli/cmd_calib.cpp)
+target_sources(likeness PRIVATE cli/cmd_calib_intrinsics.cpp)
+# likeness project: the avatar through the warp map onto the glass face (needs calib/ and the photo avatar).
+target_sources(likeness PRIVATE cli/cmd_project.cpp)
 target_link_libraries(likeness PRIVATE calib)
 # likeness eval (avatar/eval): synthesized motion against the real video of the same sentence.
 target_sources(likeness PRIVATE cli/cmd_eval.cpp)

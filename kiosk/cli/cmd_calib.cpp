@@ -14,6 +14,7 @@
 #include "avatar/common/error.h"
 #include "avatar/common/image_io.h"
 #include "calib/calibration_file.h"
+#include "calib/intrinsics_file.h"
 #include "calib/manual_solve.h"
 #include "calib/pictures.h"
 #include "calib/simulate.h"
@@ -40,6 +41,7 @@ void parse_size(const std::string& text, int& w, int& h, const char* what) {
 void add_simulate(CLI::App& calib_cmd) {
   struct Options {
     std::string preset = "nominal", json, out, mesh, model = "apparent", projector = "640x400", camera = "800x600";
+    std::string intrinsics;
     uint64_t seed = 1;
     double incidence = 10.0;
     bool free_focal = false, free_centre = false;
@@ -60,6 +62,8 @@ void add_simulate(CLI::App& calib_cmd) {
   cmd->add_option("--seed", o->seed, "Noise seed (same seed, same results)")->capture_default_str();
   cmd->add_flag("--free-focal", o->free_focal, "Solve the focal length too");
   cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
+  cmd->add_option("--intrinsics", o->intrinsics,
+                  "Projector intrinsics file (likeness calib intrinsics) for the solve instead of the true ones");
   cmd->footer("Example: likeness calib simulate --preset nominal --json nominal.json --out sim/");
   cmd->callback([o] {
     calib::SimSettings s = calib::SimSettings::preset(o->preset);
@@ -75,7 +79,11 @@ void add_simulate(CLI::App& calib_cmd) {
     // Free intrinsics start from a guess 3% off in focal length and 2% of the image off centre.
     calib::Intrinsics guess;
     const calib::Intrinsics* guess_ptr = nullptr;
-    if (o->free_focal || o->free_centre) {
+    if (!o->intrinsics.empty()) {
+      guess = calib::intrinsics_for_solve(calib::load_intrinsics_file(o->intrinsics), s.projector_width,
+                                          s.projector_height, o->intrinsics);
+      guess_ptr = &guess;
+    } else if (o->free_focal || o->free_centre) {
       guess = calib::make_sim_rig(s, surface).projector.intrinsics;
       if (o->free_focal) { guess.fx *= 1.03; guess.fy *= 1.03; }
       if (o->free_centre) { guess.cx += 0.02 * guess.width; guess.cy -= 0.02 * guess.height; }
@@ -275,7 +283,9 @@ void add_manual(CLI::App& calib_cmd) {
   cmd->add_option("--projector", o->size, "Projector output resolution WxH")->capture_default_str();
   cmd->add_option("--fov", o->fov, "Vertical field of view guess, degrees (focal length when not solved)")
       ->capture_default_str()->check(CLI::Range(5.0, 120.0));
-  cmd->add_option("--intrinsics", o->calibration, "Take the projector intrinsics from this calibration file");
+  cmd->add_option("--intrinsics", o->calibration,
+                  "Take the projector intrinsics from a projector intrinsics file (likeness calib intrinsics) or "
+                  "from another calibration.json");
   cmd->add_option("--model", o->model, "Glass model: apparent, exact, ignore")->capture_default_str();
   cmd->add_flag("--free-focal", o->free_focal, "Solve the focal length too");
   cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
@@ -285,7 +295,10 @@ void add_manual(CLI::App& calib_cmd) {
     const auto landmarks = calib::load_landmarks(o->landmarks);
     calib::Intrinsics in;
     calib::GlassFront glass;
-    if (!o->calibration.empty()) {
+    if (!o->calibration.empty() && calib::is_intrinsics_file(read_file(o->calibration))) {
+      parse_size(o->size, in.width, in.height, "--projector");
+      in = calib::intrinsics_for_solve(calib::load_intrinsics_file(o->calibration), in.width, in.height, o->calibration);
+    } else if (!o->calibration.empty()) {
       const calib::Calibration prior = calib::load_calibration(o->calibration);
       in = prior.projector.intrinsics;
       glass = prior.glass;
@@ -331,6 +344,7 @@ void add_calib_command(CLI::App& app) {
   add_export_surface(*cmd);
   add_calib_manual_window(*cmd);
   add_calib_capture(*cmd);
+  add_calib_intrinsics_command(*cmd);
 }
 
 }  // namespace likeness::cli

@@ -9,11 +9,13 @@ void add_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_calib_command(CLI::App& app);
+void add_calib_intrinsics_command(CLI::App& calib_cmd);  // `calib intrinsics`, registered by add_calib_command
 void add_build_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_say_command(CLI::App& app);
+void add_project_command(CLI::App& app);
 void add_points_command(CLI::App& app);
 // `calib manual-window` and `calib capture` (cmd_calib_window.cpp), registered by add_calib_command.
 void add_calib_manual_window(CLI::App& calib_cmd);

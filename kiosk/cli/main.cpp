@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   likeness::cli::add_eval_command(app);
   likeness::cli::add_synth_command(app);
   likeness::cli::add_say_command(app);
+  likeness::cli::add_project_command(app);
   likeness::cli::add_points_command(app);
   try {
     app.parse(argc, argv);

@@ -46,3 +46,25 @@ add_executable(calib_intrinsics_tests projector_intrinsics_test.cpp)
 target_link_libraries(calib_intrinsics_tests PRIVATE calib GTest::gtest_main likeness_warnings)
 target_compile_definitions(calib_intrinsics_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_intrinsics_tests LABELS cpu)
+
+# The animated avatar in face space through the warp map: dots land where the true projector puts them.
+add_executable(calib_projection_tests face_space_projection_test.cpp)
+target_link_libraries(calib_projection_tests PRIVATE calib likeness_app likeness_test_support GTest::gtest_main likeness_warnings)
+likeness_discover_tests(calib_projection_tests LABELS vulkan golden ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
+
+# likeness calib intrinsics / project on the command line: the simulated bench written as a
+# folder of frames and calibrated again from it, the file reused by the face solve, bad input.
+calib_cli_failure(intrinsics_too_few_poses "2 usable board poses, need at least 3"
+  ${likeness} calib intrinsics --simulate nominal --poses 2 -o ${out}/few.intrinsics)
+calib_cli_failure(intrinsics_truncated "truncated.intrinsics: not a projector intrinsics file"
+  ${likeness} calib simulate --intrinsics ${inputs}/truncated.intrinsics)
+calib_cli_failure(intrinsics_no_source "give --simulate PRESET or --frames FOLDER"
+  ${likeness} calib intrinsics -o ${out}/none.intrinsics)
+add_test(NAME cli.calib_intrinsics_simulate_and_frames
+  COMMAND sh -c "mkdir -p ${out} && rm -rf ${out}/bench && ${likeness} calib intrinsics --simulate nominal --poses 8 --save-frames ${out}/bench -o ${out}/sim.intrinsics && ${likeness} calib intrinsics --frames ${out}/bench --board 8x5 --square 15.6 --projector 640x400 -o ${out}/frames.intrinsics && grep -q likeness-projector-intrinsics ${out}/frames.intrinsics && ${likeness} calib simulate --intrinsics ${out}/frames.intrinsics --json ${out}/with_intrinsics.json && grep -q '\"quality\": \"good\"' ${out}/with_intrinsics.json")
+add_test(NAME cli.calib_project
+  COMMAND sh -c "mkdir -p ${out} && ${likeness} calib simulate --preset noise-free --out ${out}/proj-sim && ${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${out}/proj-sim/warp.warp -o ${out}/projected.png --alphas 1.0 && test -s ${out}/projected.png")
+calib_cli_failure(project_wrong_warp "the warp map is 16x16"
+  ${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${inputs}/tiny.warp -o ${out}/never.png)
+set_tests_properties(cli.calib_intrinsics_simulate_and_frames cli.calib_project PROPERTIES LABELS "cli")
+set_tests_properties(cli.calib_project_wrong_warp PROPERTIES DEPENDS cli.calib_project)

@@ -1,0 +1,105 @@
+#include "kiosk/app/face_space_projection.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "avatar/common/error.h"
+#include "engine/context.h"
+
+namespace likeness::app {
+
+FaceSpaceProjection::FaceSpaceProjection(engine::Context& context, const AvatarAssets& assets, engine::WarpMapView map,
+                                         const ProjectionView& view)
+    : face_(make_face_scene(assets.mesh, assets.basis)), view_(view) {
+  if (assets.basis)
+    for (uint32_t b = 0; b < assets.basis->blend_shape_count; ++b)
+      if (assets.basis->names[assets.basis->mode_count + b] == "blink") blink_index_ = b;
+  blend_weights_.assign(face_.model.blend_shape_count, 0.0f);
+  map_uvm_.assign(map.uvm.begin(), map.uvm.end());
+  map_width_ = map.width;
+  map_height_ = map.height;
+
+  // Only the face pass draws into face space; the eyes, mouth interior and photo are the
+  // renderer's other passes (its ordinary output, unused here, stays a minimal 16x16).
+  engine::AvatarDesc desc;
+  desc.model = &face_.model;
+  desc.mesh = face_.mesh;
+  desc.face_texture = {assets.face_texture.width, assets.face_texture.height, assets.face_texture.pixels};
+  desc.framing = {glm::vec2(face_.bounds_lo), glm::vec2(face_.bounds_hi), face_.bounds_lo.z, face_.bounds_hi.z,
+                  engine::PhotoFit::Contain};
+  engine::RenderSettings settings;
+  settings.width = settings.height = 16;
+  settings.samples = 1;
+  try {
+    renderer_ = std::make_unique<engine::AvatarRenderer>(context, desc, settings);
+    renderer_->create_face_space(view.face_space_size);
+    uploader_ = std::make_unique<engine::Uploader>(context);
+    warp_ = std::make_unique<engine::WarpPass>(context, *uploader_, engine::WarpMapView{map_width_, map_height_, map_uvm_},
+                                               renderer_->face_space());
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("projection: ") + e.what());
+  }
+  frames_ = std::make_unique<engine::FrameRing>(context);
+  presenter_ = std::make_unique<engine::OffscreenPresenter>(context, *frames_, view.read_back);
+}
+
+FaceSpaceProjection::~FaceSpaceProjection() {
+  presenter_.reset();
+  frames_.reset();  // waits for the frames in flight
+}
+
+std::optional<engine::FrameContext> FaceSpaceProjection::submit(const AvatarPose& pose, engine::Presenter* presenter) {
+  if (pose.alphas.size() > face_.model.mode_count)
+    throw Error(std::to_string(pose.alphas.size()) + " alphas given but the basis has " +
+                std::to_string(face_.model.mode_count) + " modes");
+  if (blink_index_) blend_weights_[*blink_index_] = std::clamp(pose.blink, 0.0f, 1.0f);
+  engine::AvatarFrameInput input;
+  input.mode_weights = pose.alphas;
+  input.blend_weights = blend_weights_;
+  input.light.w = view_.shading;
+  engine::Presenter& out = presenter != nullptr ? *presenter : *presenter_;
+  engine::FrameContext& frame = frames_->begin();
+  const bool drawn = out.begin_frame(frame);
+  if (drawn) {
+    renderer_->record_face_space(frame.cmd, input);
+    warp_->record(frame.cmd);
+    out.record_handoff(frame, warp_->output());
+  }
+  frames_->submit(out.submit_waits(frame), out.submit_signals(frame));
+  out.end_frame(frame);
+  if (!drawn) return std::nullopt;
+  return frame;
+}
+
+RgbaImage FaceSpaceProjection::read(const engine::FrameContext& frame) {
+  engine::Pixels pixels = presenter_->read(frame);
+  RgbaImage image;
+  image.width = pixels.width;
+  image.height = pixels.height;
+  image.pixels = std::move(pixels.rgba);
+  return image;
+}
+
+RgbaImage FaceSpaceProjection::render_frame(const AvatarPose& pose) { return read(*submit(pose, nullptr)); }
+
+bool FaceSpaceProjection::present_frame(const AvatarPose& pose, engine::Presenter& presenter) {
+  return submit(pose, &presenter).has_value();
+}
+
+void FaceSpaceProjection::render_track(const synth::MotionTrack& track,
+                                       const std::function<void(int, RgbaImage&&)>& sink) {
+  if (track.modes() > int(face_.model.mode_count))
+    throw Error("the motion track has " + std::to_string(track.modes()) + " modes but the basis has " +
+                std::to_string(face_.model.mode_count));
+  std::vector<float> alphas;
+  std::optional<engine::FrameContext> pending;
+  for (int i = 0; i < track.frames(); ++i) {
+    const engine::FrameContext submitted = *submit(track_pose(track, i, alphas), nullptr);
+    if (pending) sink(i - 1, read(*pending));
+    pending = submitted;
+  }
+  if (pending) sink(track.frames() - 1, read(*pending));
+}
+
+}  // namespace likeness::app

@@ -1,0 +1,121 @@
+// likeness project: the avatar projected onto the engraved glass face. The animated face is
+// drawn in face space and sampled through the calibration's warp map into the projector's
+// image (kiosk/app/face_space_projection.h); frames go to PNGs (a monitor window is not built).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avatar/common/error.h"
+#include "avatar/common/image_io.h"
+#include "avatar/motion/basis_file.h"
+#include "avatar/photo/avatar_package.h"
+#include "avatar/synth/motion_track.h"
+#include "avatar/train/model_dir.h"
+#include "calib/calibration_file.h"
+#include "calib/surface.h"
+#include "calib/warp_map.h"
+#include "engine/context.h"
+#include "kiosk/app/face_space_projection.h"
+#include "kiosk/app/photo_avatar.h"
+#include "kiosk/app/prototype_avatar.h"
+#include "kiosk/cli/commands.h"
+
+namespace likeness::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The warp map stores the engraved surface's texture coordinates, so the avatar must be drawn
+// with the same mesh layout: same vertex count and the same uvs.
+void check_avatar_matches_surface(const app::AvatarAssets& assets, const calib::Surface& surface) {
+  if (assets.mesh.vertex_count() != surface.vertex_count())
+    throw Error("the avatar's mesh has " + std::to_string(assets.mesh.vertex_count()) + " vertices, the engraved surface (" +
+                surface.source + ") " + std::to_string(surface.vertex_count()) +
+                ": project the avatar whose mesh was engraved (--mesh)");
+  for (size_t v = 0; v < surface.vertex_count(); ++v) {
+    const auto& a = assets.mesh.uvs[v];
+    if (std::abs(a.x - surface.uvs[v].x()) > 1e-5 || std::abs(a.y - surface.uvs[v].y()) > 1e-5)
+      throw Error("the avatar's texture coordinates differ from the engraved surface's at vertex " + std::to_string(v) +
+                  ": the warp map would sample the wrong place");
+  }
+}
+
+}  // namespace
+
+void add_project_command(CLI::App& app) {
+  struct Options {
+    std::string calibration, warp, mesh, avatar, track, png_dir, output;
+    std::vector<float> alphas;
+    uint32_t face_space = 1024;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "project", "Project the (animated) avatar onto the engraved glass face through the calibration's warp map");
+  cmd->add_option("--calibration", o->calibration, "calibration.json (likeness calib ...)")->required();
+  cmd->add_option("--warp", o->warp, "warp.warp baked for it; default: baked from the calibration now");
+  cmd->add_option("--mesh", o->mesh, "The engraved surface's mesh; default: the prototype face")->check(CLI::ExistingFile);
+  cmd->add_option("--avatar", o->avatar, "Avatar folder from `likeness build`; default: the prototype avatar (uv checker)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--track", o->track, "Motion track (likeness-motion, e.g. from `likeness say --track`): one frame each");
+  cmd->add_option("--alphas", o->alphas, "One still pose: mode weights alpha_1,alpha_2,... (without --track)")->delimiter(',');
+  cmd->add_option("--png-dir", o->png_dir, "Write every projector frame here (frame_00000.png, ...)");
+  cmd->add_option("-o,--output", o->output, "Write the first projector frame as this PNG");
+  cmd->add_option("--face-space", o->face_space, "Face-space resolution (square)")->capture_default_str()
+      ->check(CLI::Range(64u, 8192u));
+  cmd->footer("Example: likeness say --avatar a --text Hello --track hello.motion -o hello.mp4 &&\n"
+              "         likeness project --avatar a --track hello.motion --calibration sim/calibration.json "
+              "--warp sim/warp.warp --png-dir projected/");
+  cmd->callback([o] {
+    if (o->png_dir.empty() && o->output.empty()) throw Error("nowhere to put the result: give -o OUT.png and/or --png-dir DIR");
+    // Every file is checked before the slow steps.
+    const calib::Surface surface = calib::load_surface(o->mesh.empty() ? mesh::prototype_mesh_path() : fs::path(o->mesh));
+    const calib::Calibration c = calib::load_calibration(o->calibration);
+    calib::check_matches(c, surface.hash, c.output_width(), c.output_height(), o->calibration);
+    const calib::WarpMap map = o->warp.empty() ? calib::bake_warp_map(c, surface) : calib::load_warp_map(o->warp);
+    if (map.width != c.output_width() || map.height != c.output_height())
+      throw Error(o->warp + ": the warp map is " + std::to_string(map.width) + "x" + std::to_string(map.height) +
+                  ", the calibration's projector " + std::to_string(c.output_width()) + "x" +
+                  std::to_string(c.output_height()));
+    app::AvatarAssets assets;
+    if (!o->avatar.empty()) {
+      assets = app::assets_from_avatar(photo::load_avatar(o->avatar));
+    } else {
+      const train::ModelDir dir{train::default_model_dir()};
+      assets = app::make_prototype_avatar(motion::load_basis(dir.basis()), make_uv_checker(1024, 16), {});
+    }
+    check_avatar_matches_surface(assets, surface);
+    std::optional<synth::MotionTrack> track;
+    if (!o->track.empty()) track = synth::load_motion_track(o->track);
+
+    engine::Context context;
+    app::ProjectionView view;
+    view.face_space_size = o->face_space;
+    app::FaceSpaceProjection projection(context, assets, {uint32_t(map.width), uint32_t(map.height), map.uvm}, view);
+    if (!o->png_dir.empty()) fs::create_directories(o->png_dir);
+    const auto write = [&](int index, const RgbaImage& frame) {
+      if (index == 0 && !o->output.empty()) save_png(frame, o->output);
+      if (o->png_dir.empty()) return;
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", index);
+      save_png(frame, fs::path(o->png_dir) / name);
+    };
+    int frames = 1;
+    if (track) {
+      projection.render_track(*track, [&](int i, RgbaImage&& frame) { write(i, frame); });
+      frames = track->frames();
+    } else {
+      app::AvatarPose pose;
+      pose.alphas = o->alphas;
+      write(0, projection.render_frame(pose));
+    }
+    std::printf("projected %d frame%s at %dx%d (%zu of %d pixels on the surface, face space %u, %s)\n", frames,
+                frames == 1 ? "" : "s", map.width, map.height, map.valid_count(), map.width * map.height, o->face_space,
+                context.info().name.c_str());
+  });
+}
+
+}  // namespace likeness::cli
