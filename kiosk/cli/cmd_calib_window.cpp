@@ -11,11 +11,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "avatar/mesh/mesh.h"
 #include "calib/calibration_file.h"
 #include "calib/camera_capture.h"
 #include "calib/gray_code.h"
+#include "calib/intrinsics_file.h"
 #include "calib/manual_solve.h"
 #include "calib/pictures.h"
 #include "calib/refraction.h"
@@ -82,7 +84,8 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
   cmd->add_option("--fov", o->fov, "Vertical field of view guess, degrees (focal length when not solved)")
       ->capture_default_str()->check(CLI::Range(5.0, 120.0));
   cmd->add_option("--intrinsics", o->intrinsics,
-                  "Start from this calibration: its intrinsics, glass and pose (e.g. last session's)");
+                  "A projector intrinsics file (calib intrinsics), or a calibration to start from: its "
+                  "intrinsics, glass and pose (e.g. last session's)");
   cmd->add_option("--landmarks", o->landmarks, "Start from these landmarks (likeness-landmarks 1) instead of the "
                                                "first estimate's projection");
   cmd->add_option("--save-landmarks", o->save_landmarks, "Also write the accepted landmarks (likeness-landmarks 1)");
@@ -111,7 +114,10 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
     calib::Intrinsics in;
     calib::GlassFront glass;
     std::optional<calib::Pose> start;
-    if (!o->intrinsics.empty()) {
+    if (!o->intrinsics.empty() && calib::is_intrinsics_file(read_file(o->intrinsics))) {
+      // The projector model's one-time intrinsics (calib intrinsics): the pose starts from the guess.
+      in = calib::intrinsics_for_solve(calib::load_intrinsics_file(o->intrinsics), width, height, o->intrinsics);
+    } else if (!o->intrinsics.empty()) {
       const calib::Calibration prior = calib::load_calibration(o->intrinsics);
       in = prior.projector.intrinsics;
       glass = prior.glass;
@@ -191,7 +197,8 @@ void add_calib_capture(CLI::App& calib_cmd) {
   cmd->add_option("--monitor", o->monitor, "The projector's monitor (fullscreen there)")->capture_default_str();
   cmd->add_option("--projector", o->size, "Projector resolution WxH; default: the monitor's mode (simulated: the preset's)");
   cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
-  cmd->add_option("--intrinsics", o->intrinsics, "Projector intrinsics and glass from this calibration file");
+  cmd->add_option("--intrinsics", o->intrinsics,
+                  "Projector intrinsics: an intrinsics file (calib intrinsics) or a calibration file (and its glass)");
   cmd->add_option("--fov", o->fov, "Vertical field of view guess, degrees, without --intrinsics")
       ->capture_default_str()->check(CLI::Range(5.0, 120.0));
   cmd->add_option("--model", o->model, "Glass model of the solve: apparent, exact, ignore")->capture_default_str();
@@ -247,19 +254,22 @@ void add_calib_capture(CLI::App& calib_cmd) {
       in = rig->projector.intrinsics;
       glass = rig->glass;
     } else {
-      const calib::Calibration camera = calib::load_calibration(o->camera_model);
-      calib::check_matches(camera, surface.hash, camera.output_width(), camera.output_height(), o->camera_model);
-      const calib::Device cam = camera.projector;
-      const calib::GlassFront cam_glass = camera.glass;
+      const calib::Calibration camera_file = calib::load_calibration(o->camera_model);
+      calib::check_matches(camera_file, surface.hash, camera_file.output_width(), camera_file.output_height(),
+                           o->camera_model);
+      const calib::Device cam = camera_file.projector;
+      const calib::GlassFront cam_glass = camera_file.glass;
       camera_view = calib::view_surface(surface, cam.intrinsics.width, cam.intrinsics.height, cam.pose.centre(),
                                         [&](const calib::Vec3& x, calib::Vec2& p) {
                                           return calib::project_through_glass(cam, cam_glass, x, p);
                                         });
-      glass = camera.glass;
+      glass = camera_file.glass;
       if (!o->size.empty()) parse_wxh(o->size, width, height, "--projector");
       in = ui::intrinsics_from_fov(width, height, o->fov);
     }
-    if (!o->intrinsics.empty()) {
+    if (!o->intrinsics.empty() && calib::is_intrinsics_file(read_file(o->intrinsics))) {
+      in = calib::intrinsics_for_solve(calib::load_intrinsics_file(o->intrinsics), width, height, o->intrinsics);
+    } else if (!o->intrinsics.empty()) {
       const calib::Calibration prior = calib::load_calibration(o->intrinsics);
       if (prior.output_width() != width || prior.output_height() != height)
         throw Error("'" + o->intrinsics + "' is for a " + std::to_string(prior.output_width()) + "x" +

@@ -91,7 +91,7 @@ void CanvasWindow::to_canvas(double wx, double wy, double& x, double& y) const {
 }
 
 void CanvasWindow::push(UiEvent event) {
-  // Keys carry the pointer too (e.g. 'n' snaps the landmark under it).
+  // Keys carry the pointer's position too, for a tool that acts on what is under it.
   if (event.type == UiEvent::Type::KeyDown) {
     event.x = cursor_x_;
     event.y = cursor_y_;
@@ -102,7 +102,6 @@ void CanvasWindow::push(UiEvent event) {
 void CanvasWindow::on_mouse_button(GLFWwindow* window, int button, int action, int mods) {
   CanvasWindow* self = from(window);
   if (!self || (action != GLFW_PRESS && action != GLFW_RELEASE)) return;
-  self->mods_ = mods;
   // The position of the last motion event, not glfwGetCursorPos: that asks the X server where
   // the pointer is now, which is later than this press when events arrive in a batch.
   self->push(mouse_event(action == GLFW_PRESS ? UiEvent::Type::MouseDown : UiEvent::Type::MouseUp, self->cursor_x_,
@@ -127,7 +126,6 @@ void CanvasWindow::on_cursor(GLFWwindow* window, double x, double y) {
 void CanvasWindow::on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
   CanvasWindow* self = from(window);
   if (!self || action == GLFW_RELEASE) return;
-  self->mods_ = mods;
   self->push(key_event(to_key(key), mods, action == GLFW_REPEAT));
 }
 

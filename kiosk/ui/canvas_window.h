@@ -78,7 +78,6 @@ class CanvasWindow {
 
   std::deque<UiEvent> queue_;
   double cursor_x_ = 0, cursor_y_ = 0;  // canvas pixels
-  int mods_ = 0;
   VkExtent2D last_size_{0, 0};
   engine::FrameContext last_frame_;
 };

@@ -18,6 +18,7 @@
 #include "calib/gray_code.h"
 #include "calib/manual_solve.h"
 #include "calib/sim_rig.h"
+#include "calib/simulate.h"
 #include "kiosk/ui/landmark_editor.h"
 #include "tests/ui/child_process.h"
 
@@ -151,6 +152,45 @@ TEST_F(CalibWindow, CaptureFromARecordedSimulatedCameraReachesTheTruth) {
   EXPECT_EQ(c.stats.method, "automatic");
   EXPECT_EQ(c.stats.quality, "good");
   for (const char* name : {"warp.warp", "residuals.png", "coverage.png"}) EXPECT_TRUE(fs::exists(dir_ / "rig" / name)) << name;
+}
+
+// The real rig's path: the camera's model from a file (here the simulated camera's, as a
+// calibration file whose projector entry is the camera) and the projector's intrinsics from
+// another; no simulated truth inside the program, so the test measures the result itself.
+TEST_F(CalibWindow, CaptureWithACameraModelFileReachesTheTruth) {
+  const fs::path video = record_simulated_capture(dir_, false);
+  const calib::SimRig rig = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface());
+  const auto device_file = [&](const calib::Device& device, const fs::path& path) {
+    calib::Calibration c;
+    c.projector_name = "simulated device";
+    c.projector = device;
+    c.glass = rig.glass;
+    c.model = calib::GlassModel::Exact;
+    c.surface_hash = surface().hash;
+    c.surface_source = surface().source;
+    c.block_size = surface().block_size;
+    c.stats = {"simulated", 0.0, 0, 0, 0.0, "good", {}};
+    calib::save_calibration(c, path);
+  };
+  device_file(rig.camera, dir_ / "camera.json");
+  device_file(rig.projector, dir_ / "projector.json");
+  test::ChildProcess app;
+  ASSERT_TRUE(app.start({LIKENESS_BINARY, "calib", "capture", "--camera", video.string(), "--camera-model",
+                         (dir_ / "camera.json").string(), "--intrinsics", (dir_ / "projector.json").string(),
+                         "--projector", "640x400", "--windowed", "--latency-ms", "0", "--discard", "0", "--out",
+                         (dir_ / "rig").string()},
+                        dir_));
+  ASSERT_EQ(app.wait_exit(std::chrono::seconds(120)), 0) << app.out() << app.err();
+  const calib::Calibration c = calib::load_calibration(dir_ / "rig" / "calibration.json");
+  EXPECT_LE(c.stats.reproj_rms_px, 0.30);
+  const double misreg = calib::misregistration_px(calib::simulate_geometry(rig, surface()), rig.projector, c.projector,
+                                                  rig.glass, calib::GlassModel::Apparent);
+  EXPECT_LE(misreg, 0.05) << "px";
+  // Negative control: the first estimate of the manual path is far off by the same measure.
+  const calib::Device guess{rig.projector.intrinsics, ui::initial_projector_pose(surface(), rig.projector.intrinsics)};
+  EXPECT_GT(calib::misregistration_px(calib::simulate_geometry(rig, surface()), rig.projector, guess, rig.glass,
+                                      calib::GlassModel::Apparent),
+            1.0);
 }
 
 TEST_F(CalibWindow, CaptureWithTheProjectorOffIsRefusedAndWritesNoCalibration) {
