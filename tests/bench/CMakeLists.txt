@@ -24,3 +24,7 @@ add_executable(photo_bench photo_bench.cpp)
 target_compile_definitions(photo_bench PRIVATE LIKENESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(photo_bench PRIVATE avatar_photo benchmark::benchmark likeness_warnings)
 set_target_properties(photo_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Decode + solve of a full automatic capture at 1280x800 / 1280x960 (docs/performance.md).
+add_executable(calib_bench calib_bench.cpp)
+target_link_libraries(calib_bench PRIVATE calib benchmark::benchmark likeness_warnings)
+set_target_properties(calib_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
