@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "avatar/capture/shape_model.h"
 #include "avatar/common/error.h"
@@ -77,7 +78,14 @@ void add_points_command(CLI::App& app) {
     bool dirty = true, announced = false, quit = false;
     while (!quit) {
       // Nothing to draw: sleep until input arrives (the window is idle most of the time).
-      for (const ui::UiEvent& e : window.wait_events(dirty ? 0.0 : 0.5)) {
+      const std::vector<ui::UiEvent> events = window.wait_events(dirty ? 0.0 : 0.5);
+      for (size_t i = 0; i < events.size(); ++i) {
+        const ui::UiEvent& e = events[i];
+        // A drag follows the pointer's absolute position, so of several moves in a row only the
+        // last matters: each refits the mesh (under a millisecond optimised, 30 ms in a debug build).
+        if (e.type == ui::UiEvent::Type::MouseMove && i + 1 < events.size() &&
+            events[i + 1].type == ui::UiEvent::Type::MouseMove)
+          continue;
         if (e.type == ui::UiEvent::Type::Resized) {
           const VkExtent2D size = window.size();
           editor.set_view_size(int(size.width), int(size.height));

@@ -220,15 +220,20 @@ cv::Mat PointsEditor::draw() const {
     scaled_photo_(inside - rect.tl()).copyTo(view(inside));
   }
 
-  // Wireframe at half opacity: the face under it must stay visible to judge the fit.
-  cv::Mat lines = view.clone();
-  const cv::Scalar wire = fit_error_.empty() ? cv::Scalar(255, 255, 120) : cv::Scalar(120, 120, 255);
-  for (const auto& [a, b] : edges_) {
-    const cv::Point2d pa = view_.to_view({mesh_xy_(a, 0), mesh_xy_(a, 1)});
-    const cv::Point2d pb = view_.to_view({mesh_xy_(b, 0), mesh_xy_(b, 1)});
-    cv::line(lines, to_pixel(pa), to_pixel(pb), wire, 1, cv::LINE_AA);
+  // Wireframe at half opacity: the face under it must stay visible to judge the fit. Drawn and
+  // blended only inside the mesh's bounding box (a whole-view blend cost more than the lines).
+  std::vector<cv::Point> px(size_t(mesh_xy_.rows()));
+  for (Eigen::Index v = 0; v < mesh_xy_.rows(); ++v)
+    px[size_t(v)] = to_pixel(view_.to_view({mesh_xy_(v, 0), mesh_xy_(v, 1)}));
+  const cv::Rect box = (cv::boundingRect(px) + cv::Size(3, 3) - cv::Point(1, 1)) & cv::Rect(0, 0, view_width_, view_height_);
+  if (box.area() > 0) {
+    cv::Mat under = view(box);
+    cv::Mat lines = under.clone();
+    const cv::Scalar wire = fit_error_.empty() ? cv::Scalar(255, 255, 120) : cv::Scalar(120, 120, 255);
+    for (const auto& [a, b] : edges_)
+      cv::line(lines, px[a] - box.tl(), px[b] - box.tl(), wire, 1, cv::LINE_AA);
+    cv::addWeighted(lines, 0.5, under, 0.5, 0.0, under);
   }
-  cv::addWeighted(lines, 0.5, view, 0.5, 0.0, view);
 
   for (int i = 0; i < photo::kFeatureCount; ++i) {
     const cv::Point c = to_pixel(view_.to_view({points_.xy(i, 0), points_.xy(i, 1)}));
