@@ -1,11 +1,16 @@
 // likeness project: the avatar projected onto the engraved glass face. The animated face is
 // drawn in face space and sampled through the calibration's warp map into the projector's
-// image (kiosk/app/face_space_projection.h); frames go to PNGs (a monitor window is not built).
+// image (kiosk/app/face_space_projection.h); frames go to PNGs and/or a window on the projector's
+// monitor (fullscreen there: the warp's pixels are the projector's pixels).
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +28,9 @@
 #include "kiosk/app/photo_avatar.h"
 #include "kiosk/app/prototype_avatar.h"
 #include "kiosk/cli/commands.h"
+#include "kiosk/media/audio_player.h"
+#include "kiosk/window/glfw_window.h"
+#include "kiosk/window/swapchain_presenter.h"
 
 namespace likeness::cli {
 namespace {
@@ -44,13 +52,64 @@ void check_avatar_matches_surface(const app::AvatarAssets& assets, const calib::
   }
 }
 
+struct WindowRun {
+  bool fullscreen = false;
+  uint32_t monitor = 0;
+  double seconds = 0;  // 0: until the track ends (a still: until closed or Esc)
+};
+
+// Plays the track (or shows the still) on a window at the track's frame rate by the wall clock
+// (sound stays with `likeness say`). Returns the frames presented.
+int project_in_window(const app::AvatarAssets& assets, const calib::WarpMap& map, const app::ProjectionView& view,
+                      const synth::MotionTrack* track, std::span<const float> still, const WindowRun& run) {
+  window::WindowOptions wo;
+  wo.width = uint32_t(map.width);
+  wo.height = uint32_t(map.height);
+  wo.title = "Likeness projector";
+  wo.fullscreen = run.fullscreen;
+  wo.monitor = run.monitor;
+  wo.resizable = false;
+  window::GlfwWindow win(wo);
+  engine::Context context(win.context_options());
+  app::FaceSpaceProjection projection(context, assets, {uint32_t(map.width), uint32_t(map.height), map.uvm}, view);
+  window::SwapchainPresenter presenter(context, projection.frames(), win);
+  const VkExtent2D size = win.framebuffer_size();
+  if (size.width != uint32_t(map.width) || size.height != uint32_t(map.height))
+    std::fprintf(stderr,
+                 "likeness: warning: the window is %ux%u but the calibration is for %dx%d: the image is scaled and "
+                 "misregisters; run the projector's monitor at its native mode\n",
+                 size.width, size.height, map.width, map.height);
+  const auto clock = media::make_wall_clock();
+  std::vector<float> alphas;
+  int presented = 0;
+  clock->start();
+  while (!win.should_close()) {
+    glfwPollEvents();
+    if (glfwGetKey(win.handle(), GLFW_KEY_ESCAPE) == GLFW_PRESS) break;
+    const double t = clock->seconds();
+    if (run.seconds > 0 && t >= run.seconds) break;
+    app::AvatarPose pose;
+    if (track) {
+      if (run.seconds <= 0 && t >= track->frames() / track->fps) break;
+      const int frame = std::clamp(int(std::floor(t * track->fps)), 0, track->frames() - 1);
+      pose = app::track_pose(*track, frame, alphas);
+    } else {
+      pose.alphas = still;
+    }
+    if (projection.present_frame(pose, presenter)) ++presented;
+  }
+  return presented;
+}
+
 }  // namespace
 
 void add_project_command(CLI::App& app) {
   struct Options {
     std::string calibration, warp, mesh, avatar, track, png_dir, output;
     std::vector<float> alphas;
-    uint32_t face_space = 1024;
+    uint32_t face_space = 1024, monitor = 0;
+    bool window = false, fullscreen = false;
+    double seconds = 0;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -64,13 +123,19 @@ void add_project_command(CLI::App& app) {
   cmd->add_option("--alphas", o->alphas, "One still pose: mode weights alpha_1,alpha_2,... (without --track)")->delimiter(',');
   cmd->add_option("--png-dir", o->png_dir, "Write every projector frame here (frame_00000.png, ...)");
   cmd->add_option("-o,--output", o->output, "Write the first projector frame as this PNG");
+  cmd->add_flag("--window", o->window, "Show it in a window (the projector's output), Esc to quit");
+  cmd->add_flag("--fullscreen", o->fullscreen, "With --window: fullscreen on --monitor, as the installation runs");
+  cmd->add_option("--monitor", o->monitor, "With --window: which monitor (0: primary)")->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "With --window: close after this many seconds (default: the track's end)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--face-space", o->face_space, "Face-space resolution (square)")->capture_default_str()
       ->check(CLI::Range(64u, 8192u));
   cmd->footer("Example: likeness say --avatar a --text Hello --track hello.motion -o hello.mp4 &&\n"
               "         likeness project --avatar a --track hello.motion --calibration sim/calibration.json "
               "--warp sim/warp.warp --png-dir projected/");
   cmd->callback([o] {
-    if (o->png_dir.empty() && o->output.empty()) throw Error("nowhere to put the result: give -o OUT.png and/or --png-dir DIR");
+    if (o->png_dir.empty() && o->output.empty() && !o->window)
+      throw Error("nowhere to put the result: give -o OUT.png, --png-dir DIR and/or --window");
     // Every file is checked before the slow steps.
     const calib::Surface surface = calib::load_surface(o->mesh.empty() ? mesh::prototype_mesh_path() : fs::path(o->mesh));
     const calib::Calibration c = calib::load_calibration(o->calibration);
@@ -91,9 +156,15 @@ void add_project_command(CLI::App& app) {
     std::optional<synth::MotionTrack> track;
     if (!o->track.empty()) track = synth::load_motion_track(o->track);
 
-    engine::Context context;
     app::ProjectionView view;
     view.face_space_size = o->face_space;
+    if (o->window) {
+      const int shown = project_in_window(assets, map, view, track ? &*track : nullptr, o->alphas,
+                                          {o->fullscreen, o->monitor, o->seconds});
+      std::printf("projected in a window: %d frames presented\n", shown);
+      if (o->png_dir.empty() && o->output.empty()) return;
+    }
+    engine::Context context;
     app::FaceSpaceProjection projection(context, assets, {uint32_t(map.width), uint32_t(map.height), map.uvm}, view);
     if (!o->png_dir.empty()) fs::create_directories(o->png_dir);
     const auto write = [&](int index, const RgbaImage& frame) {

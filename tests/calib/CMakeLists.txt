@@ -68,3 +68,7 @@ calib_cli_failure(project_wrong_warp "the warp map is 16x16"
   ${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${inputs}/tiny.warp -o ${out}/never.png)
 set_tests_properties(cli.calib_intrinsics_simulate_and_frames cli.calib_project PROPERTIES LABELS "cli")
 set_tests_properties(cli.calib_project_wrong_warp PROPERTIES DEPENDS cli.calib_project)
+# On the X display (./run test sets DISPLAY): the projection shown live in a window for a second.
+add_test(NAME cli.calib_project_window
+  COMMAND sh -c "${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${out}/proj-sim/warp.warp --window --seconds 1 --alphas 0.5 | grep -Eq 'window: [1-9][0-9]* frames presented'")
+set_tests_properties(cli.calib_project_window PROPERTIES LABELS "cli;window" RESOURCE_LOCK x_display DEPENDS cli.calib_project)
