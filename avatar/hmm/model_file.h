@@ -2,8 +2,10 @@
 // The HMM set on disk, a versioned text format (numbers in shortest round-trip form, so a
 // save-load cycle is exact):
 //
-//   likeness-hmm 1
+//   likeness-hmm 2
 //   dim D
+//   fps F                                 frame rate of the training features (version 2; a
+//                                         version 1 file has none and means 25, GRID's video)
 //   floor f_1 .. f_D                      variance floor
 //   states N
 //   state i OCC                            N times, i = 0..N-1, OCC the last pass's occupancy
@@ -34,7 +36,7 @@
 
 namespace likeness::hmm {
 
-inline constexpr int kModelFileVersion = 1;
+inline constexpr int kModelFileVersion = 2;
 
 std::string format_model_set(const ModelSet& set);
 

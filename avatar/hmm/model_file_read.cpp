@@ -150,11 +150,16 @@ void read_trees(Reader& r, ModelSet& set) {
 
 ModelSet parse_model_set(const std::string& text, const std::string& source, std::optional<int> expected_dim) {
   Reader r(text, source);
+  int version = 0;
   {
     const std::vector<std::string>& w = r.line("");
     if (w[0] != "likeness-hmm") r.fail("not a likeness HMM file (bad magic '" + w[0] + "')");
-    if (w.size() != 2 || w[1] != std::to_string(kModelFileVersion))
-      r.fail("unsupported HMM file version '" + (w.size() > 1 ? w[1] : std::string()) + "' (this build reads version " +
+    // Version 1 (no frame rate, 25 fps implied) is still read: models trained before the rate
+    // was recorded keep working.
+    if (w.size() == 2 && w[1] == "1") version = 1;
+    else if (w.size() == 2 && w[1] == std::to_string(kModelFileVersion)) version = kModelFileVersion;
+    else
+      r.fail("unsupported HMM file version '" + (w.size() > 1 ? w[1] : std::string()) + "' (this build reads versions 1 to " +
              std::to_string(kModelFileVersion) + ")");
   }
   ModelSet set;
@@ -162,6 +167,12 @@ ModelSet parse_model_set(const std::string& text, const std::string& source, std
   if (set.dim == 0) r.fail("dimension must be positive");
   if (expected_dim && *expected_dim != set.dim)
     r.fail("model dimension " + std::to_string(set.dim) + " does not match the expected " + std::to_string(*expected_dim));
+  if (version >= 2) {
+    r.line("fps");
+    r.expect_words(2, "'fps <frames per second>'");
+    set.feature_fps = r.real(1, "frame rate");
+    if (!(set.feature_fps > 0.0) || set.feature_fps > 1000.0) r.fail("frame rate must be in (0, 1000] frames per second");
+  }
   set.variance_floor = r.vector("floor", set.dim, true, "variance floor");
   read_states(r, set);
   read_transitions(r, set);

@@ -24,7 +24,9 @@ void put_vector(std::ostringstream& out, const char* key, const Eigen::VectorXd&
 
 std::string format_model_set(const ModelSet& set) {
   std::ostringstream out;
-  out << "likeness-hmm " << kModelFileVersion << "\ndim " << set.dim << '\n';
+  out << "likeness-hmm " << kModelFileVersion << "\ndim " << set.dim << "\nfps ";
+  put(out, set.feature_fps);
+  out << '\n';
   put_vector(out, "floor", set.variance_floor);
   out << "states " << set.states.size() << '\n';
   for (size_t s = 0; s < set.states.size(); ++s) {

@@ -66,6 +66,9 @@ struct ModelSet {
   // a state that sees few, nearly equal frames would otherwise get a variance near zero and a
   // likelihood spike that captures the alignment.
   Eigen::VectorXd variance_floor;
+  // Frames per second of the observations the set was trained on: the delta features are per
+  // frame at this rate, so synthesis needs it to generate trajectories in the model's time base.
+  double feature_fps = 25.0;
   std::vector<State> states;
   std::vector<Eigen::MatrixXd> transitions;
   std::map<std::string, Hmm, std::less<>> hmms;

@@ -38,7 +38,10 @@ bool answers_yes(const Question& question, std::string_view phone) {
   return false;
 }
 
-std::set<std::string, std::less<>> default_context_free() { return {std::string(kSilence)}; }
+// Empty: SIL gets contexts too. The lips before and after speech depend on the phone that follows
+// or precedes the silence (they open ahead of a vowel, close ahead of an M); with SIL context-free
+// the 89 held-out GRID clips' aperture r was 0.83, with SIL in context 0.88 (docs/training.md).
+std::set<std::string, std::less<>> default_context_free() { return {}; }
 
 std::vector<std::string> triphone_transcription(std::span<const std::string> phones,
                                                 const std::set<std::string, std::less<>>& context_free) {

@@ -33,7 +33,7 @@ std::string_view context_phone(const TriphoneName& name, Context side);
 // Whether `phone` is one of the question's phones.
 bool answers_yes(const Question& question, std::string_view phone);
 
-// The default context-free set: {"SIL"}.
+// The default context-free set: empty (every phone, SIL included, gets its neighbours).
 std::set<std::string, std::less<>> default_context_free();
 
 // Monophone transcription -> triphone transcription (context-free phones kept as they are).

@@ -9,7 +9,7 @@ MotionTrack synthesize_motion(const hmm::ModelSet& set, const speech::PhoneTimin
   const StateSequence sequence = state_sequence(set, timing);
   TrajectoryOptions trajectory;
   trajectory.fps = options.fps;
-  trajectory.model_fps = options.model_fps;
+  trajectory.model_fps = set.feature_fps;  // the rate its delta features were computed at
   trajectory.dynamic_weight = options.dynamic_weight;
 
   MotionTrack track;

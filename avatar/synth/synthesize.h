@@ -15,7 +15,6 @@ namespace likeness::synth {
 
 struct SynthesisOptions {
   double fps = 30.0;             // output frame rate
-  double model_fps = kModelFps;  // the rate the model's delta features were computed at
   double dynamic_weight = 1.0;   // TrajectoryOptions::dynamic_weight
   std::uint32_t seed = 1;        // blinks and gaze; the same seed gives the same track
   BlinkParams blink;

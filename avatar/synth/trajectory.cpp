@@ -1,5 +1,6 @@
 #include "avatar/synth/trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,16 +44,12 @@ std::vector<int> frame_states(const StateSequence& sequence, double fps, int fra
   return out;
 }
 
-Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequence& sequence,
-                                    const TrajectoryOptions& options) {
+namespace {
+
+// MLPG at `fps`, with the model's dynamic statistics rescaled from `model_fps` (see the header).
+Eigen::MatrixXd generate_at_rate(const hmm::ModelSet& set, const StateSequence& sequence,
+                                 const TrajectoryOptions& options) {
   const int n = static_dim(set);
-  check_rate(options.fps, "output frame rate");
-  check_rate(options.model_fps, "model frame rate");
-  if (!std::isfinite(options.dynamic_weight) || options.dynamic_weight < 0.0)
-    throw Error("dynamic weight " + std::to_string(options.dynamic_weight) + " is not a finite number >= 0");
-  if (!std::isfinite(options.spline_weight) || options.spline_weight < 0.0)
-    throw Error("spline weight " + std::to_string(options.spline_weight) + " is not a finite number >= 0");
-  if (options.window < 1) throw Error("regression window " + std::to_string(options.window) + " is not >= 1");
   const int frames = frame_count(sequence.duration, options.fps);
   const std::vector<int> states = frame_states(sequence, options.fps, frames);
   const double r = options.model_fps / options.fps;
@@ -73,6 +70,38 @@ Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequenc
       }
     }
     out.col(d) = mlpg(means, precisions, windows);
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::MatrixXd generate_trajectory(const hmm::ModelSet& set, const StateSequence& sequence,
+                                    const TrajectoryOptions& options) {
+  static_dim(set);
+  check_rate(options.fps, "output frame rate");
+  check_rate(options.model_fps, "model frame rate");
+  if (!std::isfinite(options.dynamic_weight) || options.dynamic_weight < 0.0)
+    throw Error("dynamic weight " + std::to_string(options.dynamic_weight) + " is not a finite number >= 0");
+  if (!std::isfinite(options.spline_weight) || options.spline_weight < 0.0)
+    throw Error("spline weight " + std::to_string(options.spline_weight) + " is not a finite number >= 0");
+  if (options.window < 1) throw Error("regression window " + std::to_string(options.window) + " is not >= 1");
+  if (options.fps >= options.model_fps) return generate_at_rate(set, sequence, options);
+  // An output rate below the model's: the trajectory is generated in the model's own time base
+  // (the rescaling would squeeze dynamics learned over 2 model frames into 2 coarser frames)
+  // and sampled at the output frames, linearly between the model-rate frames around each.
+  TrajectoryOptions model_rate = options;
+  model_rate.fps = options.model_fps;
+  const Eigen::MatrixXd fine = generate_at_rate(set, sequence, model_rate);
+  const int frames = frame_count(sequence.duration, options.fps);
+  Eigen::MatrixXd out(frames, fine.cols());
+  const Eigen::Index last = fine.rows() - 1;
+  for (int f = 0; f < frames; ++f) {
+    const double x = f * options.model_fps / options.fps;
+    const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(x), last);
+    const Eigen::Index j = std::min<Eigen::Index>(i + 1, last);
+    const double w = std::clamp(x - static_cast<double>(i), 0.0, 1.0);
+    out.row(f) = (1.0 - w) * fine.row(i) + w * fine.row(j);
   }
   return out;
 }

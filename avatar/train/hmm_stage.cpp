@@ -1,6 +1,8 @@
 #include "avatar/train/hmm_stage.h"
 
+#include <cstdio>
 #include <set>
+#include <span>
 
 #include "avatar/common/error.h"
 #include "avatar/hmm/baum_welch.h"
@@ -11,6 +13,8 @@
 #include "avatar/hmm/tree_lookup.h"
 #include "avatar/hmm/triphones.h"
 #include "avatar/hmm/viterbi.h"
+#include "avatar/speech/phone_set.h"
+#include "avatar/train/hmm_segments.h"
 
 namespace likeness::train {
 namespace {
@@ -47,8 +51,136 @@ Eigen::MatrixXd hmm_features(const Eigen::MatrixXd& alphas) {
   return hmm::append_deltas(alphas);
 }
 
+namespace {
+
+// One Baum-Welch pass after another, each logged and kept in the result.
+class PassRunner {
+ public:
+  PassRunner(HmmStageResult& result, const HmmStageOptions& options, const std::function<void(const std::string&)>& log)
+      : result_(result), log_(log) {
+    bw_.threads = options.threads;
+  }
+  void operator()(hmm::ModelSet& models, std::span<const hmm::Utterance> data, int passes, const std::string& step) const {
+    for (int p = 1; p <= passes; ++p) {
+      const hmm::PassReport r = hmm::reestimate(models, data, bw_);
+      PassLog entry{step + " " + std::to_string(p) + "/" + std::to_string(passes), r.log_likelihood_per_frame,
+                    r.utterances_used, int(r.skipped.size())};
+      result_.passes.push_back(entry);
+      char line[200];
+      std::snprintf(line, sizeof line, "hmm: %-16s log-likelihood per frame %.4f (%d utterances, %d skipped)",
+                    entry.step.c_str(), entry.log_likelihood_per_frame, entry.utterances, entry.skipped);
+      log_(line);
+    }
+  }
+
+ private:
+  HmmStageResult& result_;
+  hmm::BaumWelchOptions bw_;
+  const std::function<void(const std::string&)>& log_;
+};
+
+// From trained monophones (result.monophones) to the tied-state set: triphones cloned for every
+// context in `train` (utterances already named by triphone), re-estimated, clustered by the
+// trees, re-estimated tied; `dev` is scored by both sets. `evidence` scales the tree thresholds
+// to frames that carry less than one video frame's evidence each (upsampled features).
+void train_tied_states(HmmStageResult& result, std::vector<hmm::Utterance>& train, const std::vector<hmm::Utterance>& dev_mono,
+                       const std::vector<hmm::Utterance>& dev, double evidence, const HmmStageOptions& options,
+                       const PassRunner& run, const std::function<void(const std::string&)>& log) {
+  result.dev_monophone_ll = dev_log_likelihood(result.monophones, dev_mono, options.threads);
+  hmm::ModelSet tri = result.monophones;
+  std::vector<std::vector<std::string>> transcriptions;
+  for (const auto& u : train) transcriptions.push_back(u.models);
+  result.triphones_seen = hmm::clone_triphones(tri, transcriptions);
+  log("hmm: " + std::to_string(result.triphones_seen) + " triphones cloned");
+  run(tri, train, options.triphone_passes, "triphone");
+  hmm::ClusterOptions cluster;
+  cluster.min_gain = options.tree_min_gain * evidence;
+  cluster.min_occupancy = options.tree_min_occupancy * evidence;
+  const hmm::ClusterReport clustered = hmm::cluster_states(tri, hmm::default_english_questions(), cluster);
+  result.states_before_tying = clustered.states_before;
+  result.tied_states = clustered.states_after;
+  result.trees = int(clustered.trees.size());
+  for (const auto& t : clustered.trees) result.tree_lines.push_back(hmm::describe(t));
+  result.tree_summaries = clustered.trees;
+  log("hmm: " + std::to_string(clustered.trees.size()) + " trees, states " + std::to_string(clustered.states_before) +
+      " -> " + std::to_string(clustered.states_after));
+  run(tri, train, options.tied_passes, "tied");
+
+  // Dev triphones unseen in training have no HMM: a scoring copy gets them from the trees.
+  hmm::ModelSet scoring = tri;
+  for (const auto& u : dev)
+    for (const auto& m : u.models)
+      if (!scoring.hmms.count(m)) {
+        const hmm::ResolvedModel r = hmm::resolve_model(tri, m);
+        scoring.hmms[m] = hmm::Hmm{r.states, r.transition};
+      }
+  result.dev_tied_ll = dev_log_likelihood(scoring, dev, options.threads);
+  char line[160];
+  std::snprintf(line, sizeof line, "hmm: dev log-likelihood per frame: monophone %.4f, tied-state %.4f",
+                result.dev_monophone_ll, result.dev_tied_ll);
+  log(line);
+  result.tied = std::move(tri);
+}
+
+bool is_dev_clip(const HmmStageOptions& options, size_t index) {
+  return options.dev_every > 0 && int(index) % options.dev_every == options.dev_every - 1;
+}
+
+// Training inside the acoustic phone segments (hmm_segments.h).
+HmmStageResult run_segmented(const std::vector<HmmClip>& clips, const HmmStageOptions& options,
+                             const std::function<void(const std::string&)>& log) {
+  if (options.upsample < 1 || options.segment_states < 1 || options.silence_states < 1) throw Error("hmm stage: upsampling and states must be >= 1");
+  HmmStageResult result;
+  const double fps = 25.0 * options.upsample;
+  std::vector<hmm::Utterance> train_mono, train_tri, dev_mono, dev_tri;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    if (!clips[i].phones) {
+      ++result.clips_without_phones;
+      continue;
+    }
+    const speech::PhoneTiming& timing = *clips[i].phones;
+    std::vector<std::string> units;
+    for (const auto& p : timing.phones) units.push_back(speech::unit_name(p.phone, p.stress));
+    const std::vector<std::string> triphones = hmm::triphone_transcription(units);
+    // Deltas over the whole clip, so a segment's first and last frames see their neighbours.
+    const Eigen::MatrixXd features = hmm_features(upsample_frames(clips[i].alphas, options.upsample));
+    auto mono = phone_segments(clips[i].id, features, fps, timing, units);
+    auto tri = phone_segments(clips[i].id, features, fps, timing, triphones);
+    const bool dev = is_dev_clip(options, i);
+    if (dev) result.dev_ids.push_back(clips[i].id);
+    ++(dev ? result.dev_clips : result.train_clips);
+    auto& to_mono = dev ? dev_mono : train_mono;
+    auto& to_tri = dev ? dev_tri : train_tri;
+    for (auto& u : mono) to_mono.push_back(std::move(u));
+    for (auto& u : tri) to_tri.push_back(std::move(u));
+  }
+  if (train_mono.empty()) throw Error("hmm stage: no clip with phone times");
+  result.segments = int(train_mono.size());
+
+  hmm::ModelSet& set = result.monophones;
+  set.dim = int(train_mono.front().observations.cols());
+  set.feature_fps = fps;
+  std::set<std::string> units;
+  for (const auto& u : train_mono) units.insert(u.models.front());
+  for (const auto& unit : units)
+    hmm::add_model(set, unit, hmm::left_to_right_transitions(unit == kSil ? options.silence_states : options.segment_states));
+  hmm::flat_start(set, train_mono);
+  log("hmm: " + std::to_string(units.size()) + " monophones, " + std::to_string(result.train_clips) + " training / " +
+      std::to_string(result.dev_clips) + " dev clips (" + std::to_string(train_mono.size()) + " phone segments at " +
+      std::to_string(int(fps)) + " fps), " + std::to_string(result.clips_without_phones) +
+      " clips without phone times left out, " + std::to_string(set.dim) + " dimensions");
+  const PassRunner run(result, options, log);
+  run(set, train_mono, options.monophone_passes + options.realigned_passes, "monophone");
+  train_tied_states(result, train_tri, dev_mono, dev_tri, double(options.upsample), options, run, log);
+  return result;
+}
+
+}  // namespace
+
 HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Lexicon& lexicon,
                              const HmmStageOptions& options, const std::function<void(const std::string&)>& log) {
+  for (const auto& c : clips)
+    if (c.phones) return run_segmented(clips, options, log);
   HmmStageResult result;
   // Utterances: first pronunciation of each word, SIL only at the ends (paper, first passes).
   std::vector<hmm::Utterance> train, dev;
@@ -69,7 +201,7 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
     for (const auto& w : words)
       for (const auto& unit : lexicon.lookup(w).front().units) u.models.push_back(unit);
     u.models.push_back(kSil);
-    const bool is_dev = options.dev_every > 0 && int(i) % options.dev_every == options.dev_every - 1;
+    const bool is_dev = is_dev_clip(options, i);
     if (is_dev) result.dev_ids.push_back(u.id);
     (is_dev ? dev : train).push_back(std::move(u));
     (is_dev ? dev_words : train_words).push_back(word_alternatives(words, lexicon));
@@ -88,21 +220,7 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
   hmm::flat_start(set, train);
   log("hmm: " + std::to_string(units.size()) + " monophones, " + std::to_string(train.size()) + " training / " +
       std::to_string(dev.size()) + " dev utterances, " + std::to_string(set.dim) + " dimensions");
-
-  hmm::BaumWelchOptions bw;
-  bw.threads = options.threads;
-  const auto run = [&](hmm::ModelSet& models, std::vector<hmm::Utterance>& data, int passes, const std::string& step) {
-    for (int p = 1; p <= passes; ++p) {
-      const hmm::PassReport r = hmm::reestimate(models, data, bw);
-      PassLog entry{step + " " + std::to_string(p) + "/" + std::to_string(passes), r.log_likelihood_per_frame,
-                    r.utterances_used, int(r.skipped.size())};
-      result.passes.push_back(entry);
-      char line[200];
-      std::snprintf(line, sizeof line, "hmm: %-16s log-likelihood per frame %.4f (%d utterances, %d skipped)",
-                    entry.step.c_str(), entry.log_likelihood_per_frame, entry.utterances, entry.skipped);
-      log(line);
-    }
-  };
+  const PassRunner run(result, options, log);
   run(set, train, options.monophone_passes, "monophone");
 
   // Forced alignment picks each utterance's pronunciations (with or without SIL after a word).
@@ -119,47 +237,12 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
   log("hmm: forced alignment chose an inter-word SIL in " + std::to_string(result.realigned_with_sil) + " of " +
       std::to_string(train.size()) + " utterances");
   run(set, train, options.realigned_passes, "monophone+align");
-  result.dev_monophone_ll = dev_log_likelihood(set, dev, options.threads);
 
   // Triphones, cloned from the monophones; then tied by the trees.
-  hmm::ModelSet tri = set;
-  std::vector<std::vector<std::string>> transcriptions;
-  for (auto& u : train) {
-    u.models = hmm::triphone_transcription(u.models);
-    transcriptions.push_back(u.models);
-  }
-  result.triphones_seen = hmm::clone_triphones(tri, transcriptions);
-  log("hmm: " + std::to_string(result.triphones_seen) + " triphones cloned");
-  run(tri, train, options.triphone_passes, "triphone");
-  hmm::ClusterOptions cluster;
-  cluster.min_gain = options.tree_min_gain;
-  cluster.min_occupancy = options.tree_min_occupancy;
-  const hmm::ClusterReport clustered = hmm::cluster_states(tri, hmm::default_english_questions(), cluster);
-  result.states_before_tying = clustered.states_before;
-  result.tied_states = clustered.states_after;
-  result.trees = int(clustered.trees.size());
-  for (const auto& t : clustered.trees) result.tree_lines.push_back(hmm::describe(t));
-  result.tree_summaries = clustered.trees;
-  log("hmm: " + std::to_string(clustered.trees.size()) + " trees, states " + std::to_string(clustered.states_before) +
-      " -> " + std::to_string(clustered.states_after));
-  run(tri, train, options.tied_passes, "tied");
-
-  // Dev utterances in triphone form, scored by the tied set.
-  for (auto& u : dev) u.models = hmm::triphone_transcription(u.models);
-  // Dev triphones unseen in training have no HMM: a scoring copy gets them from the trees.
-  hmm::ModelSet scoring = tri;
-  for (const auto& u : dev)
-    for (const auto& m : u.models)
-      if (!scoring.hmms.count(m)) {
-        const hmm::ResolvedModel r = hmm::resolve_model(tri, m);
-        scoring.hmms[m] = hmm::Hmm{r.states, r.transition};
-      }
-  result.dev_tied_ll = dev_log_likelihood(scoring, dev, options.threads);
-  char line[160];
-  std::snprintf(line, sizeof line, "hmm: dev log-likelihood per frame: monophone %.4f, tied-state %.4f",
-                result.dev_monophone_ll, result.dev_tied_ll);
-  log(line);
-  result.tied = std::move(tri);
+  std::vector<hmm::Utterance> dev_tri = dev;
+  for (auto& u : train) u.models = hmm::triphone_transcription(u.models);
+  for (auto& u : dev_tri) u.models = hmm::triphone_transcription(u.models);
+  train_tied_states(result, train, dev, dev_tri, 1.0, options, run, log);
   return result;
 }
 

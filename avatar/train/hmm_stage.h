@@ -1,5 +1,10 @@
 #pragma once
-// Stage 3 of `likeness train`: the paper's section 3.2, step by step, on alpha_t + deltas.
+// Stage hmm of `likeness train`: the paper's section 3.2, step by step, on alpha_t + deltas.
+// With phone times from the audio (every clip's `phones`, phone_stage.h) the models are trained
+// inside the acoustic phone segments at 100 fps (hmm_segments.h):
+//   monophones: 3-state phones and SIL, flat start, Baum-Welch passes on the segments;
+//   triphones (cross-word, SIL context-free), tied states by decision trees, as below.
+// Without phone times (no audio), embedded re-estimation on the 25 fps video alone:
 //   monophones: 2-state phones (3-state SIL), flat start, 6 Baum-Welch passes on transcriptions
 //     with SIL only at the ends; forced alignment over each word's two dictionary variants (as
 //     is, and ending in SIL) picks every utterance's pronunciation; 2 passes;
@@ -7,6 +12,7 @@
 //   tied states: decision-tree clustering with phonetic questions, 2 passes.
 // The log-likelihood per frame of every pass is logged; a dev split scores both final sets.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +22,7 @@
 #include "avatar/hmm/clustering.h"
 #include "avatar/hmm/model_set.h"
 #include "avatar/speech/lexicon.h"
+#include "avatar/speech/phone_timing.h"
 
 namespace likeness::train {
 
@@ -23,13 +30,23 @@ struct HmmClip {
   std::string id;
   Eigen::MatrixXd alphas;                    // frames x N
   std::vector<capture::AlignedWord> words;   // the transcription (silences ignored)
+  // Phone times from the clip's audio; when any clip has them, clips without are left out.
+  std::optional<speech::PhoneTiming> phones;
 };
 
 struct HmmStageOptions {
   int monophone_passes = 6, realigned_passes = 2, triphone_passes = 2, tied_passes = 2;
-  double tree_min_gain = 200.0;       // log-likelihood units; see docs/training.md
-  double tree_min_occupancy = 40.0;   // soft frames per leaf
+  // Per video frame (scaled by `upsample` for segmented training); chosen on the dev clips'
+  // log-likelihood (docs/training.md).
+  double tree_min_gain = 50.0;        // log-likelihood units
+  double tree_min_occupancy = 20.0;   // soft frames per leaf
   int dev_every = 10;                 // every 10th clip (by id) is held out
+  // Segmented training (clips with phones): video frames upsampled by this factor (25 -> 100
+  // fps) and this many emitting states per phone and SIL. The tree thresholds above are per
+  // video frame and are scaled by the factor (4 interpolated frames carry one frame's evidence).
+  int upsample = 4;
+  int segment_states = 3;
+  int silence_states = 5;  // GRID's leading silence is 0.5-0.9 s, and the lips move in its last part
   int threads = 2;
 };
 
@@ -43,6 +60,7 @@ struct HmmStageResult {
   hmm::ModelSet monophones, tied;
   std::vector<PassLog> passes;
   int train_clips = 0, dev_clips = 0, unknown_word_clips = 0, realigned_with_sil = 0;
+  int segments = 0, clips_without_phones = 0;  // segmented training
   int triphones_seen = 0, tied_states = 0, states_before_tying = 0, trees = 0;
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame
   std::vector<std::string> tree_lines;  // one per tree

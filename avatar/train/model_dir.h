@@ -9,8 +9,8 @@ struct ModelDir {
   std::filesystem::path dir;
   std::filesystem::path basis() const { return dir / "motion_basis.txt"; }    // likeness-basis 1
   std::filesystem::path landmarks() const { return dir / "landmarks.txt"; }   // likeness-landmarks 1
-  std::filesystem::path monophones() const { return dir / "hmm_monophone.txt"; }  // likeness-hmm 1
-  std::filesystem::path tied() const { return dir / "hmm_tied.txt"; }         // likeness-hmm 1
+  std::filesystem::path monophones() const { return dir / "hmm_monophone.txt"; }  // likeness-hmm 2
+  std::filesystem::path tied() const { return dir / "hmm_tied.txt"; }         // likeness-hmm 2
 };
 
 // The committed GRID s1 models: `$LIKENESS_DATA_DIR/models/grid-s1` when that variable is set

@@ -14,6 +14,7 @@
 #include "avatar/train/model_files.h"
 #include "avatar/train/motion_stage.h"
 #include "avatar/train/hmm_stage.h"
+#include "avatar/train/phone_stage.h"
 #include "avatar/train/report_logs.h"
 #include "avatar/train/report_stage.h"
 #include "avatar/hmm/model_file.h"
@@ -126,13 +127,52 @@ TrainReport run_training(const TrainOptions& options) {
     }
     timer.end("motion", up_to_date);
   }
+  // Stage phones (the aligner reuses fresh cache files, so a rerun only aligns what is missing).
+  const fs::path phones_dir = work / "phones";
+  std::map<std::string, speech::PhoneTiming> phones;
+  if (wants(options, "phones")) {
+    timer.begin();
+    std::vector<PhoneJob> jobs;
+    for (const auto& c : corpus.clips) {
+      std::string transcript;
+      for (const auto& w : capture::spoken_words(c.words)) transcript += (transcript.empty() ? "" : " ") + w;
+      jobs.push_back({c.id, c.video, transcript});
+    }
+    PhoneStageOptions phone_options;
+    phone_options.cache_dir = phones_dir;
+    phone_options.threads = options.threads ? options.threads : 2;
+    phone_options.log = options.log;
+    if (options.progress)
+      phone_options.progress = [&](size_t done, size_t total) { options.progress("phones", done, total); };
+    PhoneStageResult aligned = align_phones(jobs, phone_options);
+    for (size_t i = 0; i < jobs.size(); ++i)
+      if (aligned.timings[i]) phones.emplace(jobs[i].id, std::move(*aligned.timings[i]));
+    report.phones_aligned = aligned.aligned;
+    report.phones_failed = aligned.failed;
+    options.log("phones: " + std::to_string(aligned.aligned) + " clips aligned (" + std::to_string(aligned.from_cache) +
+                " from the cache), " + std::to_string(aligned.failed) + " failed");
+    timer.end("phones", false);
+  }
+
   // Stage hmm.
   if (wants(options, "hmm")) {
     const fs::path alphas_path = work / "alphas.txt";
     const fs::path mono_path = ModelDir{options.model_dir}.monophones();
     const fs::path tied_path = ModelDir{options.model_dir}.tied();
     timer.begin();
-    const bool up_to_date = fresh({mono_path, tied_path, work / "hmm_log.txt"}, {alphas_path});
+    // Run without the phones stage: its cache from an earlier run, where there is one.
+    if (!wants(options, "phones") && fs::is_directory(phones_dir))
+      for (const auto& c : corpus.clips)
+        if (const fs::path f = phones_dir / (c.id + ".phones"); fs::exists(f)) {
+          try {
+            phones.emplace(c.id, load_phone_timing(f));
+          } catch (const Error& e) {
+            options.log(std::string("warning: ") + e.what() + "; clip left out of HMM training");
+          }
+        }
+    std::vector<fs::path> hmm_inputs{alphas_path};
+    for (const auto& [id, timing] : phones) hmm_inputs.push_back(phones_dir / (id + ".phones"));
+    const bool up_to_date = fresh({mono_path, tied_path, work / "hmm_log.txt"}, hmm_inputs);
     if (up_to_date) {
       options.log("hmm: outputs are up to date, skipped");
       report.skipped_stages.push_back("hmm");
@@ -146,11 +186,13 @@ TrainReport run_training(const TrainOptions& options) {
         const auto it = by_id.find(a.id);
         if (it == by_id.end()) continue;  // a clip of an earlier, larger run
         for (const auto& w : capture::spoken_words(it->second->words)) vocabulary.insert(w);
-        clips.push_back({a.id, std::move(a.alphas), it->second->words});
+        HmmClip clip{a.id, std::move(a.alphas), it->second->words, std::nullopt};
+        if (const auto p = phones.find(a.id); p != phones.end()) clip.phones = p->second;
+        clips.push_back(std::move(clip));
       }
       const speech::Lexicon lexicon =
           speech::Lexicon::load(speech::Lexicon::default_path(), {vocabulary.begin(), vocabulary.end()});
-      HmmStageOptions hmm_options;
+      HmmStageOptions hmm_options = options.hmm;
       hmm_options.threads = options.threads ? int(options.threads) : 2;
       const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
       hmm::save_model_set(hmm.monophones, mono_path);

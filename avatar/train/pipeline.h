@@ -4,7 +4,9 @@
 //   track   dlib landmarks for every clip, cached in WORK/tracks/<id>.track
 //   motion  MODEL/motion_basis.txt (modes + blink on the prototype), MODEL/landmarks.txt,
 //           WORK/alphas.txt (alpha_t of every clip)
-//   hmm     MODEL/hmm_monophone.txt, MODEL/hmm_tied.txt (hmm_stage.h)
+//   phones  every clip's audio aligned to its words (phone_stage.h), WORK/phones/<id>.phones
+//   hmm     MODEL/hmm_monophone.txt, MODEL/hmm_tied.txt (hmm_stage.h), trained inside the
+//           acoustic phone segments (without the phones stage: on the video alone)
 //   report  MODEL/report.md with MODEL/report/*.png (report_stage.h), from the files the others
 //           leave in WORK: track_summary.txt, motion_summary.txt, hmm_log.txt, stage_times.txt
 // The hmm and report stages follow the same pattern (see docs/training.md for their state).
@@ -13,6 +15,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "avatar/train/hmm_stage.h"
 
 namespace likeness::train {
 
@@ -23,7 +27,8 @@ struct TrainOptions {
   int limit = 0;                    // first N clips (sorted by id); 0 = all
   int modes = 9;                    // N, the paper's choice
   unsigned threads = 0;             // 0 = all cores
-  std::vector<std::string> stages{"track", "motion", "hmm", "report"};
+  std::vector<std::string> stages{"track", "motion", "phones", "hmm", "report"};
+  HmmStageOptions hmm;              // its threads are set from `threads`
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };
@@ -32,6 +37,7 @@ struct TrainReport {
   size_t clips_listed = 0, corpus_errors = 0;
   size_t tracked = 0, dropped = 0, failed = 0, from_cache = 0;
   size_t frames_used = 0;
+  size_t phones_aligned = 0, phones_failed = 0;  // clips, when the phones stage ran
   std::vector<double> explained;  // cumulative variance explained by 1..N modes
   std::vector<std::string> skipped_stages;
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame, when the hmm stage ran

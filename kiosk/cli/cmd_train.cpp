@@ -18,7 +18,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--modes", options->modes, "Number of motion modes N")->capture_default_str()->check(CLI::Range(1, 16));
   cmd->add_option("--threads", options->threads, "Worker threads for tracking (0: all cores)");
   cmd->add_option("--stages", options->stages, "Stages to run, in order")->delimiter(',')->capture_default_str()
-      ->check(CLI::IsMember({"track", "motion", "hmm", "report"}));
+      ->check(CLI::IsMember({"track", "motion", "phones", "hmm", "report"}));
+  cmd->add_option("--tree-min-gain", options->hmm.tree_min_gain,
+                  "Tree clustering: least log-likelihood gain of a split, per video frame (docs/training.md)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--tree-min-occupancy", options->hmm.tree_min_occupancy,
+                  "Tree clustering: least video frames per tied state")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->footer("Example: likeness train --data ../shared/data/grid-s1 --out models/grid-s1 --limit 50");
   cmd->callback([options] {
     options->log = [](const std::string& line) { std::fprintf(stderr, "[train] %s\n", line.c_str()); };

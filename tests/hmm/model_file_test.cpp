@@ -38,6 +38,7 @@ ModelSet clustered_example() {
 
 void expect_equal(const ModelSet& a, const ModelSet& b) {
   ASSERT_EQ(a.dim, b.dim);
+  EXPECT_EQ(a.feature_fps, b.feature_fps);
   EXPECT_EQ(a.variance_floor, b.variance_floor);
   ASSERT_EQ(a.states.size(), b.states.size());
   for (size_t s = 0; s < a.states.size(); ++s) {
@@ -77,7 +78,8 @@ std::filesystem::path output_dir() {
 }
 
 TEST(ModelFile, RoundTripIsExact) {
-  const ModelSet set = clustered_example();
+  ModelSet set = clustered_example();
+  set.feature_fps = 100.0;
   ASSERT_FALSE(set.trees.empty());
   int splits = 0;
   for (const StateTree& t : set.trees) splits += t.nodes.size() > 1;
@@ -111,7 +113,10 @@ TEST(ModelFile, EachCorruptionHasAClearError) {
   const std::string good = format_model_set(clustered_example());
   const std::vector<Corruption> cases = {
       {"magic", "likeness-hmm", [](auto&) { return std::string("likeness-mesh 1"); }, "bad magic"},
-      {"version", "likeness-hmm", [](auto&) { return std::string("likeness-hmm 2"); }, "unsupported HMM file version '2'"},
+      {"version", "likeness-hmm", [](auto&) { return std::string("likeness-hmm 3"); }, "unsupported HMM file version '3'"},
+      {"zero rate", "fps", [](auto&) { return std::string("fps 0"); }, "frame rate must be in (0, 1000]"},
+      {"rate words", "fps", [](auto&) { return std::string("fps 25 1"); }, "'fps <frames per second>'"},
+      {"missing rate", "fps", [](auto&) { return std::string("floor 1 1 1"); }, "expected 'fps', found 'floor'"},
       {"dimension count", "dim", [](auto&) { return std::string("dim 0"); }, "dimension must be positive"},
       {"short mean", "mean", [](const std::string& l) { return l.substr(0, l.rfind(' ')); }, "expected 3 values, found 2"},
       {"long var", "var", [](const std::string& l) { return l + " 1"; }, "expected 3 values, found 4"},
@@ -153,6 +158,23 @@ TEST(ModelFile, EachCorruptionHasAClearError) {
       EXPECT_NE(what.find(c.cause), std::string::npos) << c.label << ": " << what;
     }
   }
+}
+
+// Models saved before the frame rate was recorded (version 1) still load, as 25 fps (GRID video).
+TEST(ModelFile, VersionOneLoadsAtTwentyFiveFramesPerSecond) {
+  ModelSet set = clustered_example();
+  set.feature_fps = 100.0;
+  std::string text = format_model_set(set);
+  const size_t rate = text.find("fps 100\n");
+  ASSERT_NE(rate, std::string::npos) << "the writer must record the rate";
+  text.erase(rate, std::string("fps 100\n").size());
+  text.replace(0, text.find('\n'), "likeness-hmm 1");
+  const ModelSet old = parse_model_set(text, "old.hmm");
+  EXPECT_EQ(old.feature_fps, 25.0);
+  EXPECT_EQ(old.states.size(), set.states.size());
+  // The same text claiming version 2 lacks its rate line and is refused.
+  text.replace(0, text.find('\n'), "likeness-hmm 2");
+  EXPECT_THROW(parse_model_set(text, "old.hmm"), Error);
 }
 
 TEST(ModelFile, TruncationAndDimensionMismatchAreCaught) {

@@ -123,6 +123,22 @@ TEST(Trajectory, SameShapeAtTwentyFiveAndFiftyFps) {
   EXPECT_LT(same_time_difference(c25, trajectory(75.0), 3), 0.05 * 3.0);
 }
 
+// Below the model's rate the trajectory is generated at the model's rate and sampled: a 100 fps
+// model asked for 25 fps gives exactly every 4th frame of its own 100 fps trajectory (so the
+// output does not depend on squeezing 100 fps dynamics into 25 fps windows), and 40 fps lands
+// between model frames, linearly.
+TEST(Trajectory, BelowTheModelRateFramesAreSampledFromTheModelRate) {
+  const Eigen::MatrixXd fine = trajectory(100.0, 100.0), coarse = trajectory(25.0, 100.0);
+  ASSERT_EQ(coarse.rows(), frame_count(testing::planted_timing().duration, 25.0));
+  EXPECT_EQ(same_time_difference(coarse, fine, 4), 0.0);
+  const Eigen::MatrixXd forty = trajectory(40.0, 100.0);
+  // Frame 1 of 40 fps shows 25 ms: halfway between 100 fps frames 2 and 3.
+  EXPECT_LT((forty.row(1) - 0.5 * (fine.row(2) + fine.row(3))).cwiseAbs().maxCoeff(), 1e-12);
+  // Negative control: the same states read as a 25 fps model give another trajectory, so the
+  // comparison above can tell the paths apart.
+  EXPECT_GT((coarse - trajectory(25.0, 25.0)).cwiseAbs().maxCoeff(), 1e-3);
+}
+
 TEST(Trajectory, OptionsOutOfRangeAreErrors) {
   EXPECT_THROW(trajectory(-1.0), Error);
   EXPECT_THROW(trajectory(25.0, 0.0), Error);

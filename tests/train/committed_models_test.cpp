@@ -39,7 +39,7 @@ TEST(CommittedModels, TiedSetAnswersForEveryPhoneInAnyContext) {
       for (const char* right : contexts) {
         const std::string name = unit == "SIL" ? unit : std::string(left) + "-" + unit + "+" + right;
         const hmm::ResolvedModel r = hmm::resolve_model(tied, name);
-        ASSERT_EQ(r.states.size(), unit == "SIL" ? 3u : 2u) << name;
+        ASSERT_EQ(r.states.size(), unit == "SIL" ? 5u : 3u) << name;
         for (int s : r.states) ASSERT_TRUE(s >= 0 && size_t(s) < tied.states.size()) << name;
       }
 }
