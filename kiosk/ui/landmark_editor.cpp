@@ -8,7 +8,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "avatar/common/error.h"
-#include "calib/pictures.h"
 #include "calib/refraction.h"
 
 namespace likeness::ui {
@@ -22,11 +21,11 @@ void put_text(cv::Mat& image, const std::string& text, cv::Point at, const cv::S
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, size, colour, 1, cv::LINE_AA);
 }
 
-// Residual colours (BGR): green within half the accept limit, yellow within it, red above.
+// Residual colours (RGBA): green within half the accept limit, yellow within it, red above.
 cv::Scalar residual_colour(double residual, double limit) {
-  if (residual <= 0.5 * limit) return {80, 255, 80};
-  if (residual <= limit) return {0, 230, 255};
-  return {60, 60, 255};
+  if (residual <= 0.5 * limit) return {80, 255, 80, 255};
+  if (residual <= limit) return {255, 230, 0, 255};
+  return {255, 60, 60, 255};
 }
 
 }  // namespace
@@ -234,20 +233,45 @@ LandmarkEditor::Command LandmarkEditor::handle(const UiEvent& e) {
   return Command::None;
 }
 
-cv::Mat LandmarkEditor::draw() const {
-  const cv::Mat black = cv::Mat::zeros(intrinsics_.height, intrinsics_.width, CV_8UC3);
+const cv::Mat& LandmarkEditor::wireframe(const calib::Device& device) const {
+  const bool same = wire_.cols == intrinsics_.width && wire_.rows == intrinsics_.height &&
+                    wire_device_.pose.rotation == device.pose.rotation &&
+                    wire_device_.pose.translation == device.pose.translation &&
+                    wire_device_.intrinsics.fx == device.intrinsics.fx && wire_device_.intrinsics.fy == device.intrinsics.fy &&
+                    wire_device_.intrinsics.cx == device.intrinsics.cx && wire_device_.intrinsics.cy == device.intrinsics.cy;
+  if (same) return wire_;
+  // Redrawn only when the estimate changes (an edit's re-solve); a drag only moves a cross.
+  wire_ = cv::Mat(intrinsics_.height, intrinsics_.width, CV_8UC4, cv::Scalar(0, 0, 0, 255));
+  std::vector<cv::Point2f> px(surface_.vertex_count());
+  std::vector<char> ok(surface_.vertex_count());
+  for (size_t v = 0; v < surface_.vertex_count(); ++v) {
+    calib::Vec2 p;
+    ok[v] = calib::project_with_model(device, glass_, options_.model, surface_.positions[v], p) ? 1 : 0;
+    px[v] = cv::Point2f(float(p.x()), float(p.y()));
+  }
   // Dim grey: bright enough to line up with the engraving, dim enough not to hide the crosses.
-  cv::Mat view = calib::wireframe_overlay(black, surface_, estimate(), glass_, options_.model, cv::Scalar(110, 110, 110));
+  for (const auto& t : surface_.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = t[size_t(e)], b = t[size_t((e + 1) % 3)];
+      if (a < b && ok[a] && ok[b]) cv::line(wire_, px[a], px[b], cv::Scalar(110, 110, 110, 255), 1, cv::LINE_AA);
+    }
+  wire_device_ = device;
+  return wire_;
+}
+
+cv::Mat LandmarkEditor::draw() const {
+  // Drawn straight in RGBA (the canvas's format): colours below are written R, G, B.
+  cv::Mat view = wireframe(estimate()).clone();
   const auto& solve = session_.solve();
   const bool current = solve && session_.last_error().empty();
   for (size_t i = 0; i < session_.landmarks().size(); ++i) {
     const cv::Point c = to_pixel(shown_position(int(i)));
     const double residual = current && i < solve->residual_px.size() ? solve->residual_px[i] : -1;
-    const cv::Scalar colour = residual < 0 ? cv::Scalar(255, 255, 255) : residual_colour(residual, options_.accept_rms_px);
+    const cv::Scalar colour = residual < 0 ? cv::Scalar(255, 255, 255, 255) : residual_colour(residual, options_.accept_rms_px);
     const int arm = 9;
     cv::line(view, c - cv::Point(arm, 0), c + cv::Point(arm, 0), colour, 1, cv::LINE_8);
     cv::line(view, c - cv::Point(0, arm), c + cv::Point(0, arm), colour, 1, cv::LINE_8);
-    if (int(i) == selected_) cv::circle(view, c, arm + 4, cv::Scalar(255, 255, 0), 1, cv::LINE_AA);
+    if (int(i) == selected_) cv::circle(view, c, arm + 4, cv::Scalar(0, 255, 255, 255), 1, cv::LINE_AA);
     char text[32];
     if (residual >= 0)
       std::snprintf(text, sizeof text, "%.2f", residual);
@@ -263,19 +287,17 @@ cv::Mat LandmarkEditor::draw() const {
                   solve->acceptable ? "Enter accepts" : "too large to accept");
   else
     std::snprintf(line, sizeof line, "no solve: %s", session_.last_error().c_str());
-  put_text(view, line, {12, 24}, current && solve->acceptable ? cv::Scalar(80, 255, 80) : cv::Scalar(60, 60, 255));
+  put_text(view, line, {12, 24}, current && solve->acceptable ? cv::Scalar(80, 255, 80, 255) : cv::Scalar(255, 60, 60, 255));
   if (selected_ >= 0) {
     const calib::Vec2 p = shown_position(selected_);
     std::snprintf(line, sizeof line, "landmark %d: vertex %u at (%.2f, %.2f)", selected_,
                   session_.landmarks()[size_t(selected_)].vertex, p.x(), p.y());
-    put_text(view, line, {12, 48}, cv::Scalar(255, 255, 0));
+    put_text(view, line, {12, 48}, cv::Scalar(0, 255, 255, 255));
   }
-  if (!message_.empty()) put_text(view, message_, {12, 72}, cv::Scalar(255, 255, 255));
+  if (!message_.empty()) put_text(view, message_, {12, 72}, cv::Scalar(255, 255, 255, 255));
   put_text(view, "drag crosses (Shift: slow) | arrows nudge (Shift 0.25 px) | n snap | Tab next | z undo | Enter accept | Esc quit",
-           {12, intrinsics_.height - 12}, cv::Scalar(200, 200, 200), 0.45);
-  cv::Mat rgba;
-  cv::cvtColor(view, rgba, cv::COLOR_BGR2RGBA);
-  return rgba;
+           {12, intrinsics_.height - 12}, cv::Scalar(200, 200, 200, 255), 0.45);
+  return view;
 }
 
 }  // namespace likeness::ui

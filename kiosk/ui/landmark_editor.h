@@ -70,6 +70,8 @@ class LandmarkEditor {
 
  private:
   void finish_drag();
+  // The wireframe as `device` projects it, cached until the estimate changes.
+  const cv::Mat& wireframe(const calib::Device& device) const;
 
   const calib::Surface& surface_;
   calib::Intrinsics intrinsics_;
@@ -87,6 +89,8 @@ class LandmarkEditor {
   calib::Vec2 drag_position_ = calib::Vec2::Zero();
   calib::Vec2 last_pointer_ = calib::Vec2::Zero();
   std::string message_;
+  mutable cv::Mat wire_;
+  mutable calib::Device wire_device_;
 };
 
 }  // namespace likeness::ui
