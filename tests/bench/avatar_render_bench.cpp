@@ -3,19 +3,27 @@
 // a 1024x1024 photo. Run from a release build:
 //   build-release/avatar_render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Every iteration is a real submission; with two frames in flight the time per iteration is the
-// steady-state frame time (begin() waits for the frame two back). Arguments: MSAA samples, and
+// steady-state frame time (begin() waits for the frame two back). CPU time is the whole process's
+// (lavapipe rasterises on its own threads), so on an idle 2-core machine a frame cannot take less
+// than CPU / 2: the figure to read when other jobs make wall time noisy. Arguments: MSAA samples, and
 // fill: 0 frames the prototype face with a margin (the face covers about a third of the frame),
 // 1 crops to the face so the MSAA passes cover the whole frame, as a photo avatar's mesh
-// extended over the whole image will.
+// extended over the whole image will; 2 is the photo avatar itself (the bundled astronaut.png
+// through likeness build's library path, dlib detection in the setup).
 #include <filesystem>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "avatar/capture/shape_model.h"
 #include "avatar/common/image_io.h"
+#include "avatar/mesh/mesh.h"
 #include "avatar/motion/basis_file.h"
+#include "avatar/photo/build_avatar.h"
+#include "avatar/photo/photo_file.h"
 #include "engine/context.h"
 #include "kiosk/app/avatar_scene.h"
+#include "kiosk/app/photo_avatar.h"
 #include "kiosk/app/prototype_avatar.h"
 
 namespace likeness {
@@ -26,18 +34,39 @@ engine::Context& bench_context() {
   return context;
 }
 
+// The avatar `likeness build` makes of the bundled photo (dlib points, fit, eyes, mouth), as
+// `likeness say` draws it: the real pipeline, with the mesh over the whole 512 x 512 photo.
+const app::AvatarAssets& photo_assets() {
+  static const app::AvatarAssets assets = [] {
+    const std::filesystem::path source(LIKENESS_SOURCE_DIR);
+    const photo::Photo photo = photo::load_photo(source / "avatar/photo/default/astronaut.png");
+    photo::BuildReport report;
+    const auto model = capture::ShapeModel::load();
+    const photo::FeaturePoints points = photo::detect_feature_points(photo, *model, "astronaut.png", report);
+    const photo::Avatar avatar =
+        photo::build_avatar(photo, points, mesh::load_mesh(mesh::prototype_mesh_path()),
+                            motion::load_basis(source / "avatar/models/grid-s1/motion_basis.txt"), {}, report);
+    return app::assets_from_avatar(avatar);
+  }();
+  return assets;
+}
+
+// fill: 0 the prototype framed with a margin, 1 the prototype cropped to the face, 2 the photo
+// avatar (contained: its square photo letterboxed to 1080 x 1080 in the middle of the frame).
 void avatar_frames(benchmark::State& state, bool read_back) {
   auto& context = bench_context();
   const auto basis =
       motion::load_basis(std::filesystem::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
-  const bool fill = state.range(1) != 0;
+  const bool photo = state.range(1) == 2;
+  const bool fill = state.range(1) == 1;
   const app::AvatarAssets assets =
-      app::make_prototype_avatar(basis, make_uv_checker(1024, 16), make_uv_checker(1024, 8), fill ? 0.0f : 0.15f);
+      photo ? photo_assets()
+            : app::make_prototype_avatar(basis, make_uv_checker(1024, 16), make_uv_checker(1024, 8), fill ? 0.0f : 0.15f);
   app::AvatarView view;
   view.width = 1920;
   view.height = 1080;
   view.samples = static_cast<uint32_t>(state.range(0));
-  view.fit = fill ? engine::PhotoFit::Cover : engine::PhotoFit::Contain;
+  view.fit = fill ? engine::PhotoFit::Cover : engine::PhotoFit::Contain;  // the photo avatar: as `say`
   view.read_back = read_back;
   app::AvatarScene scene(context, assets, view);
   // render_track's loop, driven here one frame at a time so the benchmark times each frame.
@@ -73,9 +102,20 @@ BENCHMARK(BM_AvatarFrame1080p)
     ->Args({4, 0})
     ->Args({1, 1})
     ->Args({4, 1})
+    ->Args({1, 2})
+    ->Args({4, 2})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()  // CPU: all threads (lavapipe rasterises on its own)
     ->UseRealTime();
-BENCHMARK(BM_AvatarFrame1080pReadback)->ArgNames({"msaa", "fill"})->Args({1, 0})->Args({4, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AvatarFrame1080pReadback)
+    ->ArgNames({"msaa", "fill"})
+    ->Args({1, 0})
+    ->Args({4, 0})
+    ->Args({1, 2})
+    ->Args({4, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace likeness
