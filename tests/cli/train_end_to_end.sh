@@ -13,11 +13,16 @@ grep -q "trained: 12 clips listed" "$work/out1" || fail "unexpected summary: $(c
 for f in motion_basis.txt landmarks.txt hmm_monophone.txt hmm_tied.txt; do
   [ -s "$work/model/$f" ] || fail "missing $f"
 done
+# The HMMs were trained inside the acoustic phone segments (every clip aligned, 100 fps features).
+grep -q "phone segments at 100 fps" "$work/err1" || fail "not trained on phone segments: $(grep 'hmm:' "$work/err1" | head -3)"
+ls "$work/work/phones" | grep -c '\.phones$' | grep -qx 12 || fail "expected 12 phone files in WORK/phones"
+grep -qx "fps 100" "$work/model/hmm_tied.txt" || fail "the tied set does not record its 100 fps feature rate"
 ls "$work/model" | grep -q '\.tmp$' && fail "temporary file left in the model folder"
 
 "$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 >"$work/out2" 2>"$work/err2" \
   || fail "second run failed"
 grep -q "12 clips: 12 tracked (12 of all from the cache)" "$work/err2" || fail "tracks were not reused: $(grep clips "$work/err2")"
+grep -q "phones: 12 clips aligned (12 from the cache), 0 failed" "$work/err2" || fail "phone alignments were not reused: $(grep phones: "$work/err2")"
 grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
 grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
 

@@ -131,7 +131,8 @@ TEST(Backoff, EveryPhoneInAnyContextGetsValidStates) {
   }
   EXPECT_GT(checked, 10000u);
   EXPECT_EQ(resolve_model(set, "SIL").states.size(), 3u);
-  EXPECT_EQ(state_for(set, "SIL", 2), set.hmm("SIL").states[2]);
+  // A bare SIL (no context named) is silence between silences, answered by SIL's trees.
+  EXPECT_EQ(state_for(set, "SIL", 2), state_for(set, "SIL-SIL+SIL", 2));
   EXPECT_THROW(state_for(set, "SIL", 3), Error);
   EXPECT_THROW(resolve_model(set, "T-XX+T"), Error);
 }

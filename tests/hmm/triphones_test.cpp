@@ -19,10 +19,15 @@ TEST(Triphones, NamesRoundTrip) {
   EXPECT_EQ(context_phone(parse_triphone("AA1+T"), Context::Left), "SIL");
 }
 
-TEST(Triphones, CrossWordContextsAndContextFreeSil) {
-  // "bin blue" with a pause after bin: B IH1 N | SIL | B L UW1.
+TEST(Triphones, CrossWordContextsWithSilInContext) {
+  // "bin blue" with a pause after bin: B IH1 N | SIL | B L UW1. SIL gets its neighbours too (the
+  // lips before speech move toward the first phone); the utterance's ends count as silence.
   const std::vector<std::string> phones = {"SIL", "B", "IH1", "N", "SIL", "B", "L", "UW1", "SIL"};
   EXPECT_EQ(triphone_transcription(phones),
+            (std::vector<std::string>{"SIL-SIL+B", "SIL-B+IH1", "B-IH1+N", "IH1-N+SIL", "N-SIL+B", "SIL-B+L",
+                                      "B-L+UW1", "L-UW1+SIL", "UW1-SIL+SIL"}));
+  // A context-free set given explicitly keeps those phones bare.
+  EXPECT_EQ(triphone_transcription(phones, {"SIL"}),
             (std::vector<std::string>{"SIL", "SIL-B+IH1", "B-IH1+N", "IH1-N+SIL", "SIL", "SIL-B+L", "B-L+UW1",
                                       "L-UW1+SIL", "SIL"}));
   // No pause: the context crosses the word boundary.
@@ -39,14 +44,14 @@ TEST(Triphones, ClonesCopyStatesAndTieTransitions) {
   set.states[0].mean << 1.0, 2.0;
   const std::vector<std::vector<std::string>> transcriptions = {
       triphone_transcription(std::vector<std::string>{"SIL", "B", "B", "SIL"})};
-  EXPECT_EQ(clone_triphones(set, transcriptions), 2);  // SIL-B+B, B-B+SIL
+  EXPECT_EQ(clone_triphones(set, transcriptions), 4);  // SIL-SIL+B, SIL-B+B, B-B+SIL, B-SIL+SIL
   EXPECT_EQ(clone_triphones(set, transcriptions), 0) << "already there";
   const Hmm& tri = set.hmm("SIL-B+B");
   EXPECT_EQ(tri.transition, set.hmm("B").transition);
   ASSERT_EQ(tri.states.size(), 2u);
   EXPECT_NE(tri.states[0], set.hmm("B").states[0]) << "own copy of each state";
   EXPECT_EQ(set.states[tri.states[0]].mean, set.states[0].mean);
-  EXPECT_EQ(set.states.size(), 5u + 4u);
+  EXPECT_EQ(set.states.size(), 5u + 2u * 2u + 2u * 3u);  // monophones, 2 B and 2 SIL triphones
   EXPECT_NO_THROW(validate(set, "test"));
   const std::vector<std::vector<std::string>> unknown = {{"SIL-Q+B"}};
   EXPECT_THROW(clone_triphones(set, unknown), Error);

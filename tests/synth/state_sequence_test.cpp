@@ -15,8 +15,8 @@ TEST(StateSequence, UnitsAndTriphonesAcrossTheUtterance) {
   const speech::PhoneTiming timing = testing::planted_timing();
   EXPECT_EQ(unit_names(timing), (std::vector<std::string>{"SIL", "B", "AA1", "SIL"}));
   const StateSequence seq = state_sequence(testing::planted_set(), timing);
-  // SIL is context-free, the phones see it as a context (as in training).
-  EXPECT_EQ(seq.models, (std::vector<std::string>{"SIL", "SIL-B+AA1", "B-AA1+SIL", "SIL"}));
+  // Cross-word triphones, SIL in context as well (as in training).
+  EXPECT_EQ(seq.models, (std::vector<std::string>{"SIL-SIL+B", "SIL-B+AA1", "B-AA1+SIL", "AA1-SIL+SIL"}));
   // A monophone set answers for the triphones with the centre's model.
   EXPECT_EQ(seq.sources, (std::vector<std::string>{"SIL", "B", "AA1", "SIL"}));
   EXPECT_DOUBLE_EQ(seq.duration, 7.2);

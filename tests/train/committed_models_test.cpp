@@ -31,13 +31,13 @@ TEST(CommittedModels, TiedSetAnswersForEveryPhoneInAnyContext) {
   EXPECT_FALSE(tied.trees.empty());
   const hmm::ModelSet mono = hmm::load_model_set(kModels / "hmm_monophone.txt", 27);
   // GRID never says these; they must still get states (phonetic-class backoff through the trees).
-  for (const char* unseen : {"ER1", "ER0", "HH", "NG", "OY", "SH", "UH", "ZH"})
+  for (const char* unseen : {"ER1", "ER0", "NG", "OY", "SH", "UH", "ZH"})
     EXPECT_EQ(mono.hmms.count(unseen), 0u) << unseen << " was expected to be absent from GRID";
   const char* contexts[] = {"SIL", "B", "AA1", "S", "IY0", "ZH"};
   for (const auto& unit : speech::all_units())
     for (const char* left : contexts)
       for (const char* right : contexts) {
-        const std::string name = unit == "SIL" ? unit : std::string(left) + "-" + unit + "+" + right;
+        const std::string name = std::string(left) + "-" + unit + "+" + right;  // SIL has contexts too
         const hmm::ResolvedModel r = hmm::resolve_model(tied, name);
         ASSERT_EQ(r.states.size(), unit == "SIL" ? 5u : 3u) << name;
         for (int s : r.states) ASSERT_TRUE(s >= 0 && size_t(s) < tied.states.size()) << name;
