@@ -155,7 +155,6 @@ HmmStageResult run_segmented(const std::vector<HmmClip>& clips, const HmmStageOp
     for (auto& u : tri) to_tri.push_back(std::move(u));
   }
   if (train_mono.empty()) throw Error("hmm stage: no clip with phone times");
-  result.segments = int(train_mono.size());
 
   hmm::ModelSet& set = result.monophones;
   set.dim = int(train_mono.front().observations.cols());

@@ -2,7 +2,7 @@
 // Stage hmm of `likeness train`: the paper's section 3.2, step by step, on alpha_t + deltas.
 // With phone times from the audio (every clip's `phones`, phone_stage.h) the models are trained
 // inside the acoustic phone segments at 100 fps (hmm_segments.h):
-//   monophones: 3-state phones and SIL, flat start, Baum-Welch passes on the segments;
+//   monophones: 3-state phones, 5-state SIL, flat start, Baum-Welch passes on the segments;
 //   triphones (cross-word, SIL context-free), tied states by decision trees, as below.
 // Without phone times (no audio), embedded re-estimation on the 25 fps video alone:
 //   monophones: 2-state phones (3-state SIL), flat start, 6 Baum-Welch passes on transcriptions
@@ -60,7 +60,7 @@ struct HmmStageResult {
   hmm::ModelSet monophones, tied;
   std::vector<PassLog> passes;
   int train_clips = 0, dev_clips = 0, unknown_word_clips = 0, realigned_with_sil = 0;
-  int segments = 0, clips_without_phones = 0;  // segmented training
+  int clips_without_phones = 0;  // segmented training: clips the phones stage could not align
   int triphones_seen = 0, tied_states = 0, states_before_tying = 0, trees = 0;
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame
   std::vector<std::string> tree_lines;  // one per tree

@@ -2,6 +2,7 @@
 
 #include "avatar/hmm/network.h"
 #include "avatar/hmm/viterbi.h"
+#include "avatar/speech/phone_set.h"
 #include "avatar/train/hmm_stage.h"
 
 namespace likeness::train {
@@ -9,13 +10,28 @@ namespace {
 
 constexpr const char* kSil = "SIL";
 
+std::vector<FrameSpan> word_spans(const std::vector<capture::AlignedWord>& words) {
+  std::vector<FrameSpan> out;
+  for (const auto& w : words) out.push_back({w.word, w.start_seconds() * kClipFps, w.end_seconds() * kClipFps, w.is_silence()});
+  return out;
+}
+
 }  // namespace
+
+ClipSegmentation acoustic_segmentation(const speech::PhoneTiming& timing, const std::vector<capture::AlignedWord>& words) {
+  ClipSegmentation out;
+  out.words = word_spans(words);
+  out.acoustic = true;
+  for (const auto& p : timing.phones)
+    out.phones.push_back({speech::unit_name(p.phone, p.stress), p.start * kClipFps, p.end * kClipFps, p.phone == kSil});
+  if (out.phones.empty()) out.note = "the phone file holds no phone";
+  return out;
+}
 
 ClipSegmentation segment_clip(const hmm::ModelSet& monophones, const Eigen::MatrixXd& alphas,
                               const std::vector<capture::AlignedWord>& words, const speech::Lexicon& lexicon) {
   ClipSegmentation out;
-  for (const auto& w : words)
-    out.words.push_back({w.word, w.start_seconds() * kClipFps, w.end_seconds() * kClipFps, w.is_silence()});
+  out.words = word_spans(words);
 
   // The hmm stage's realignment network (hmm_stage.cpp): SIL, then per word every dictionary
   // pronunciation as is and ending in SIL, then SIL.

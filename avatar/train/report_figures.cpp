@@ -147,7 +147,7 @@ cv::Mat draw_alpha_figure(const std::string& clip_id, const Eigen::MatrixXd& alp
   plot::put_text(canvas, "words", {84, 410}, Anchor::kRight, 0.42);
   plot::put_text(canvas, "(align file)", {84, 426}, Anchor::kRight, 0.34);
   plot::put_text(canvas, "phones", {84, 465}, Anchor::kRight, 0.42);
-  plot::put_text(canvas, "(monophones)", {84, 481}, Anchor::kRight, 0.34);
+  plot::put_text(canvas, "(alignment)", {84, 481}, Anchor::kRight, 0.34);
   return canvas;
 }
 

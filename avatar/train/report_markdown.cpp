@@ -92,8 +92,10 @@ void hmm_section(std::ostream& out, const ReportContent& c) {
   for (const auto& p : h.passes)
     out << "| " << cell(p.step) << " | " << fixed(p.log_likelihood_per_frame, 4) << " | " << p.utterances << " | "
         << p.skipped << " |\n";
-  out << "\nForced alignment chose an inter-word SIL in " << h.realigned_with_sil << " of " << h.train_clips
-      << " training utterances.\n\n| set | dev log-likelihood per frame |\n|---|---:|\n"
+  if (h.realigned_with_sil > 0)  // only the embedded fallback realigns; segmented training takes the aligner's SIL
+    out << "\nForced alignment chose an inter-word SIL in " << h.realigned_with_sil << " of " << h.train_clips
+        << " training utterances.\n";
+  out << "\n| set | dev log-likelihood per frame |\n|---|---:|\n"
       << "| monophone (`hmm_monophone.txt`) | " << fixed(h.dev_monophone_ll, 4) << " |\n"
       << "| tied-state (`hmm_tied.txt`) | " << fixed(h.dev_tied_ll, 4) << " |\n"
       << "| tied minus monophone | " << fixed(h.dev_tied_ll - h.dev_monophone_ll, 4) << " |\n";
@@ -132,11 +134,17 @@ void clip_section(std::ostream& out, const ReportContent& c) {
     out << "\nNo phone segmentation: " << c.clip.note << ".\n";
     return;
   }
-  out << "\nBest path log-likelihood per frame under the monophones: " << fixed(c.clip.log_likelihood, 4)
-      << ". Phones with their frames [first, end):\n\n```\n";
+  if (c.clip.acoustic)
+    out << "\nPhones from the speech aligner on the clip's audio (the segments the HMMs were trained on), with "
+           "their video frames [first, end):\n\n```\n";
+  else
+    out << "\nBest path log-likelihood per frame under the monophones: " << fixed(c.clip.log_likelihood, 4)
+        << ". Phones with their frames [first, end):\n\n```\n";
   int on_line = 0;
   for (const auto& p : c.clip.phones) {
-    out << (on_line % 8 ? "  " : "") << p.label << " [" << int(p.first) << "," << int(p.end) << ")";
+    // Acoustic phones start on 10 ms steps: fractions of a video frame.
+    const int digits = c.clip.acoustic ? 1 : 0;
+    out << (on_line % 8 ? "  " : "") << p.label << " [" << fixed(p.first, digits) << "," << fixed(p.end, digits) << ")";
     if (++on_line % 8 == 0) out << '\n';
   }
   if (on_line % 8) out << '\n';

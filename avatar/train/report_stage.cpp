@@ -13,6 +13,7 @@
 #include "avatar/train/model_files.h"
 #include "avatar/common/plot.h"
 #include "avatar/train/model_dir.h"
+#include "avatar/train/phone_stage.h"
 #include "avatar/train/report_alignment.h"
 #include "avatar/train/report_figures.h"
 #include "avatar/train/report_logs.h"
@@ -120,7 +121,11 @@ ReportResult run_report_stage(const ReportOptions& options, const std::function<
   const std::vector<std::string> spoken = capture::spoken_words(words);
   c.clip_words = join_words(spoken);
   const speech::Lexicon lexicon = speech::Lexicon::load(speech::Lexicon::default_path(), spoken);
-  c.clip = segment_clip(monophones, clip->alphas, words, lexicon);
+  // Segmented training: the phones it trained on, from the phones stage's file. Otherwise (the
+  // embedded fallback) what the monophones make of the clip.
+  const fs::path phones_path = options.work_dir / "phones" / (clip->id + ".phones");
+  c.clip = fs::exists(phones_path) ? acoustic_segmentation(load_phone_timing(phones_path), words)
+                                   : segment_clip(monophones, clip->alphas, words, lexicon);
 
   const fs::path figure_dir = model / "report";
   ReportResult result;
@@ -143,8 +148,10 @@ ReportResult run_report_stage(const ReportOptions& options, const std::function<
   c.alpha = save(draw_alpha_figure(c.clip_id, clip->alphas, options.alpha_modes_shown, c.clip.words, c.clip.phones),
                  "alpha.png",
                  "alpha_t of modes 1-" + std::to_string(std::min(options.alpha_modes_shown, modes)) + " for clip " +
-                     c.clip_id + ", over its words (the corpus's align file) and its phones (forced alignment with "
-                     "the monophone set).");
+                     c.clip_id + ", over its words (the corpus's align file) and its phones (" +
+                     (c.clip.acoustic ? "the speech aligner on the clip's audio, the segments the HMMs were trained on"
+                                      : "forced alignment with the monophone set") +
+                     ").");
 
   result.report = model / "report.md";
   const std::string text = format_report(c);
