@@ -23,7 +23,8 @@ add_library(calib
   checkerboard.cpp
   intrinsics_sim.cpp
   projector_intrinsics.cpp
-  intrinsics_file.cpp)
+  intrinsics_file.cpp
+  verify_crosses.cpp)
 target_include_directories(calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(calib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(calib PUBLIC avatar_mesh avatar_common Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
@@ -32,3 +33,9 @@ target_link_libraries(calib PUBLIC avatar_mesh avatar_common Eigen3::Eigen nlohm
 # make a test run take tens of seconds, so they are optimised in every build type (debug info and
 # assertions stay).
 target_compile_options(calib PRIVATE -O2)
+
+# The simulated rig's camera view through the engine (engine/camera_view_pass): a library of its
+# own so calib itself stays free of Vulkan; the commands and the engine-renderer tests link it.
+add_library(calib_engine sim_rig_engine.cpp)
+target_link_libraries(calib_engine PUBLIC calib engine PRIVATE likeness_warnings)
+target_compile_options(calib_engine PRIVATE -O2)

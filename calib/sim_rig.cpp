@@ -105,10 +105,10 @@ SimCapture simulate_geometry(const SimRig& rig, const Surface& surface) {
 }
 
 SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, const Surface& surface,
-                            const GrayCode& code) {
+                            const GrayCode& code, const GeometryRenderer& geometry) {
   if (code.width != rig.projector.intrinsics.width || code.height != rig.projector.intrinsics.height)
     throw Error("simulate: the Gray code is not for this projector's resolution");
-  SimCapture cap = simulate_geometry(rig, surface);
+  SimCapture cap = geometry ? geometry(rig, surface) : simulate_geometry(rig, surface);
   cv::RNG rng(settings.seed);
   cap.frames.reserve(size_t(code.frame_count()));
   for (int i = 0; i < code.frame_count(); ++i) cap.frames.push_back(render_camera_frame(settings, cap, code.frame(i), rng));

@@ -5,6 +5,7 @@
 // sensor noise, 8-bit) by casting the camera's pixels onto the mesh through the glass (exact
 // refraction) on the CPU, so tests can run the real decoder and solver against known truth.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,9 +60,15 @@ struct SimCapture {
 // before rendering frames with render_camera_frame).
 SimCapture simulate_geometry(const SimRig& rig, const Surface& surface);
 
-// Renders the whole Gray-code sequence; deterministic for a given settings.seed.
+// Who computes a capture's geometry (true_projector, lit, shade, camera_view; no frames):
+// simulate_geometry, the CPU reference, or the engine's camera view (calib/sim_rig_engine.h,
+// what the commands use by default). An empty one means simulate_geometry.
+using GeometryRenderer = std::function<SimCapture(const SimRig&, const Surface&)>;
+
+// Renders the whole Gray-code sequence from `geometry`'s view (frames always on the CPU by
+// render_camera_frame); deterministic for a given settings.seed.
 SimCapture simulate_capture(const SimSettings& settings, const SimRig& rig, const Surface& surface,
-                            const GrayCode& code);
+                            const GrayCode& code, const GeometryRenderer& geometry = {});
 
 // The camera image of one projector frame (8-bit, any content), for verify and custom patterns.
 cv::Mat render_camera_frame(const SimSettings& settings, const SimCapture& geometry, const cv::Mat& projector_frame,

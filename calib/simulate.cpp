@@ -34,14 +34,15 @@ double misregistration_px(const SimCapture& capture, const Device& truth, const 
 }
 
 SimRun run_simulation(const SimSettings& settings, const Surface& surface, const SolveOptions& solve,
-                      const Intrinsics* intrinsics_guess, const DecodeOptions& decode_options) {
+                      const Intrinsics* intrinsics_guess, const DecodeOptions& decode_options,
+                      const GeometryRenderer& geometry) {
   SimRun run;
   SimReport& r = run.report;
   r.truth = make_sim_rig(settings, surface);
   const GrayCode code(settings.projector_width, settings.projector_height);
 
   auto t0 = std::chrono::steady_clock::now();
-  run.capture = simulate_capture(settings, r.truth, surface, code);
+  run.capture = simulate_capture(settings, r.truth, surface, code, geometry);
   r.seconds_render = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -42,9 +42,11 @@ struct SimRun {
 };
 
 // Runs the loop; solve.model picks the glass model. The solve's intrinsics are the true ones
-// unless `intrinsics_guess` is given (free focal/centre start there).
+// unless `intrinsics_guess` is given (free focal/centre start there). `geometry` renders the
+// camera's view (empty: the CPU reference; see GeometryRenderer).
 SimRun run_simulation(const SimSettings& settings, const Surface& surface, const SolveOptions& solve = {},
-                      const Intrinsics* intrinsics_guess = nullptr, const DecodeOptions& decode = {});
+                      const Intrinsics* intrinsics_guess = nullptr, const DecodeOptions& decode = {},
+                      const GeometryRenderer& geometry = {});
 
 // RMS misregistration (projector pixels) of `estimate` against `truth` over the surface points
 // the camera sees lit; the truth projects with exact refraction, the estimate with `model`.

@@ -22,5 +22,7 @@ add_library(engine
   avatar_renderer.cpp)
 # the projector warp pass (calib's warp map -> projector image)
 target_sources(engine PRIVATE warp_pass.cpp)
+# the simulated calibration camera's view (calib/sim_rig_engine: which projector pixel lights each camera pixel)
+target_sources(engine PRIVATE camera_view_pass.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm likeness_shaders PRIVATE Eigen3::Eigen likeness_warnings)

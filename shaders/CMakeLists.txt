@@ -5,6 +5,7 @@ set(LIKENESS_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(LIKENESS_SHADER_SOURCES motion_model.comp face.vert face.frag)
 list(APPEND LIKENESS_SHADER_SOURCES warp.vert warp.frag)  # the projector warp pass (engine/warp_pass)
 list(APPEND LIKENESS_SHADER_SOURCES warp_face_space.vert)  # the avatar in face space for it (engine/avatar_renderer)
+list(APPEND LIKENESS_SHADER_SOURCES camera_view.vert camera_view.frag camera_view_shadow.frag)  # engine/camera_view_pass
 # The avatar's passes (engine/avatar_renderer.h).
 list(APPEND LIKENESS_SHADER_SOURCES eyeball.vert eyeball.frag mouth.vert mouth.frag composite.vert composite.frag
   layer_over.frag)

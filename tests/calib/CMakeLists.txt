@@ -72,3 +72,10 @@ set_tests_properties(cli.calib_project_wrong_warp PROPERTIES DEPENDS cli.calib_p
 add_test(NAME cli.calib_project_window
   COMMAND sh -c "${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${out}/proj-sim/warp.warp --window --seconds 1 --alphas 0.5 | grep -Eq 'window: [1-9][0-9]* frames presented'")
 set_tests_properties(cli.calib_project_window PROPERTIES LABELS "cli;window" RESOURCE_LOCK x_display DEPENDS cli.calib_project)
+
+# The simulated camera through the engine (calib/sim_rig_engine): the same geometry as the CPU
+# reference within what per-vertex refraction gives, a moved camera does not, nominal thresholds;
+# calib verify's camera measurement on the simulated camera's frames.
+add_executable(calib_engine_tests sim_rig_engine_test.cpp verify_crosses_test.cpp)
+target_link_libraries(calib_engine_tests PRIVATE calib_engine likeness_test_support GTest::gtest_main likeness_warnings)
+likeness_discover_tests(calib_engine_tests LABELS vulkan ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
