@@ -45,6 +45,14 @@ void BM_DetectPoints1024(benchmark::State& state) {
   }
 }
 
+// The HOG search on a copy of at most quick_side pixels (1024: the whole photo, as before the
+// reduced search) + the 68 points on the photo.
+void BM_DetectFace1024(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const int side = int(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(photo::detect_face(in.photo.bgr, *in.model, "bench", {side, side}));
+}
+
 // Fit, transfer, extension, eyes (Hough + Efros-Leung) and mouth, from given points.
 void BM_BuildFromPoints1024(benchmark::State& state) {
   const Inputs& in = inputs();
@@ -69,6 +77,7 @@ void BM_BuildAndSave1024(benchmark::State& state) {
 
 BENCHMARK(BM_ShapeModelLoad)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_DetectPoints1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectFace1024)->Arg(512)->Arg(640)->Arg(1024)->ArgName("quick_side")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildFromPoints1024)->Arg(0)->Arg(1)->ArgName("eyes")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildAndSave1024)->Unit(benchmark::kMillisecond);
 
