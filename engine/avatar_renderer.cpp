@@ -11,7 +11,6 @@
 #include "engine/mesh_pipeline.h"
 #include "engine/vk_check.h"
 #include "shaders/face_frag.spv.h"
-#include "shaders/face_vert.spv.h"
 #include "shaders/warp_face_space_vert.spv.h"
 #include "shared/face_params.h"
 
@@ -23,32 +22,6 @@ const MotionModelData& checked_model(const AvatarDesc& desc) {
   if (!desc.model) throw std::invalid_argument("the avatar has no motion model (face surface)");
   validate_motion_model(*desc.model);
   return *desc.model;
-}
-
-void check_face_mesh(const FaceMeshData& mesh, const MotionModelData& model) {
-  if (mesh.uvs.size() != size_t(model.vertex_count) * 2)
-    throw std::invalid_argument("face mesh has " + std::to_string(mesh.uvs.size() / 2) + " texture coordinates for " +
-                                std::to_string(model.vertex_count) + " vertices");
-  if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
-    throw std::invalid_argument("face mesh index count " + std::to_string(mesh.indices.size()) +
-                                " is not a positive multiple of 3");
-  for (size_t i = 0; i < mesh.indices.size(); ++i)
-    if (mesh.indices[i] >= model.vertex_count)
-      throw std::invalid_argument("face mesh index " + std::to_string(mesh.indices[i]) + " at position " +
-                                  std::to_string(i) + " is out of range (" + std::to_string(model.vertex_count) +
-                                  " vertices)");
-}
-
-void check_texture(const TextureView& texture, uint32_t max_side, const std::string& what) {
-  if (texture.width == 0 || texture.height == 0) throw std::invalid_argument(what + " is empty");
-  if (texture.width > max_side || texture.height > max_side)
-    throw std::invalid_argument(what + " is " + std::to_string(texture.width) + "x" + std::to_string(texture.height) +
-                                "; this device takes at most " + std::to_string(max_side) +
-                                " per side (scale the image down)");
-  if (texture.rgba.size() != size_t(texture.width) * texture.height * 4)
-    throw std::invalid_argument(what + " has " + std::to_string(texture.rgba.size()) + " bytes for " +
-                                std::to_string(texture.width) + "x" + std::to_string(texture.height) +
-                                " RGBA pixels");
 }
 
 // Per vertex: the rest surface's model x, y and the 2x2 Jacobian of its texture coordinates
@@ -101,8 +74,8 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
              kDepthFormat),
       composite_(context, uploader_, desc.background.width, desc.background.height, desc.background.rgba,
                  kColorFormat) {
-  check_face_mesh(desc.mesh, *desc.model);
-  check_texture(desc.face_texture, context.limits().maxImageDimension2D, "face texture");
+  validate_face_mesh(desc.mesh, *desc.model);
+  validate_texture(desc.face_texture, context.limits().maxImageDimension2D, "face texture");
   (void)frame_camera(framing_, {1, 1});  // validates the framing before anything else is built
 
   if (eyes_.eye_count() > 0) {
@@ -129,40 +102,7 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
 }
 
 void AvatarRenderer::create_face_pipeline() {
-  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  face_descriptors_ = make_single_descriptor_set(context_, {&binding, 1}, "avatar_face");
-  VkDescriptorImageInfo image_info{sampler_, albedo_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = face_descriptors_.set;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image_info;
-  vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
-
-  face_layout_ = make_pipeline_layout(context_, face_descriptors_.layout,
-                                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                                      sizeof(gpu::FaceParams), "avatar_face_pipeline_layout");
-  const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_face_vert, "face_vert");
-  const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
-  const std::array<VkVertexInputBindingDescription, 2> bindings{{
-      {0, 16, VK_VERTEX_INPUT_RATE_VERTEX},  // deformed positions (compute output)
-      {1, 8, VK_VERTEX_INPUT_RATE_VERTEX},   // texture coordinates
-  }};
-  const std::array<VkVertexInputAttributeDescription, 2> attributes{{
-      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-      {1, 1, VK_FORMAT_R32G32_SFLOAT, 0},
-  }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = face_layout_;
-  desc.bindings = bindings;
-  desc.attributes = attributes;
-  desc.samples = samples_;
-  desc.color_format = kColorFormat;
-  desc.depth_format = kDepthFormat;
-  face_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_pipeline");
+  face_ = make_face_pass(context_, sampler_, albedo_.view(), samples_, kColorFormat, kDepthFormat, "avatar_face");
 }
 
 void AvatarRenderer::create_face_space(uint32_t size) {
@@ -197,7 +137,7 @@ void AvatarRenderer::create_face_space(uint32_t size) {
   MeshPipelineDesc desc;
   desc.vertex = vert;
   desc.fragment = frag;
-  desc.layout = face_layout_;
+  desc.layout = face_.layout;
   desc.bindings = bindings;
   desc.attributes = attributes;
   desc.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -243,17 +183,9 @@ void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInp
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_space_pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_layout_, 0, 1, &face_descriptors_.set, 0,
-                          nullptr);
-  const gpu::FaceParams params{camera_.clip_from_model, input.light};
-  vkCmdPushConstants(cmd, face_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
-                     &params);
   const std::array<VkBuffer, 3> buffers{motion_.deformed_positions(), uvs_.get(), rest_lookup_buffer_.get()};
-  const std::array<VkDeviceSize, 3> offsets{0, 0, 0};
-  vkCmdBindVertexBuffers(cmd, 0, 3, buffers.data(), offsets.data());
-  vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+  record_face_draw(cmd, face_, face_space_pipeline_, gpu::FaceParams{camera_.clip_from_model, input.light}, buffers,
+                   indices_, index_count_);
   vkCmdEndRendering(cmd);
   transition_image(cmd, face_space_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -345,17 +277,9 @@ VkRect2D AvatarRenderer::layer_rect(std::span<const float> mode_weights, std::sp
 }
 
 void AvatarRenderer::record_face(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, face_layout_, 0, 1, &face_descriptors_.set, 0,
-                          nullptr);
-  const gpu::FaceParams params{camera_.clip_from_model, input.light};
-  vkCmdPushConstants(cmd, face_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
-                     &params);
   const std::array<VkBuffer, 2> buffers{motion_.deformed_positions(), uvs_.get()};
-  const std::array<VkDeviceSize, 2> offsets{0, 0};
-  vkCmdBindVertexBuffers(cmd, 0, 2, buffers.data(), offsets.data());
-  vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+  record_face_draw(cmd, face_, face_.pipeline, gpu::FaceParams{camera_.clip_from_model, input.light}, buffers, indices_,
+                   index_count_);
 }
 
 void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) const {

@@ -105,9 +105,7 @@ class AvatarRenderer {
   uint32_t index_count_ = 0;
   Image albedo_;
   UniqueSampler sampler_;
-  SingleDescriptorSet face_descriptors_;
-  UniquePipelineLayout face_layout_;
-  UniquePipeline face_pipeline_;
+  FacePass face_;  // the face pipeline; its layout and albedo set also serve the face-space pipeline
   Image color_msaa_, depth_, layer_, output_;
   Image background_;                    // the framed photo at the output size
   std::vector<float> rest_lookup_;      // per vertex: rest x, y and d(u, v)/d(x, y) (face space)

@@ -4,6 +4,7 @@
 // that a Presenter hands to a window or reads back.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -11,7 +12,7 @@
 
 #include "engine/face_bounds.h"
 #include "engine/handles.h"
-#include "engine/pipeline.h"
+#include "engine/mesh_pipeline.h"
 #include "engine/motion_model_data.h"
 #include "engine/motion_pass.h"
 #include "engine/resources.h"
@@ -31,6 +32,12 @@ struct TextureView {
   uint32_t width = 0, height = 0;
   std::span<const uint8_t> rgba;  // rows top-down
 };
+
+// The checks both face renderers make before uploading (std::invalid_argument naming the
+// cause): uvs one per vertex, whole triangles, indices in range; a texture that is not empty,
+// fits the device (`max_side`) and holds width * height RGBA pixels. `what` names the texture.
+void validate_face_mesh(const FaceMeshData& mesh, const MotionModelData& model);
+void validate_texture(const TextureView& texture, uint32_t max_side, const std::string& what);
 
 struct RenderSettings {
   uint32_t width = 1024, height = 1024;
@@ -69,7 +76,6 @@ class FaceRenderer {
 
  private:
   void create_targets(uint32_t width, uint32_t height);
-  void create_pipeline();
   void clear_output(VkCommandBuffer cmd) const;
 
   Context& context_;
@@ -83,9 +89,7 @@ class FaceRenderer {
   Image albedo_;
   UniqueSampler sampler_;
   Image color_msaa_, depth_, resolved_;
-  SingleDescriptorSet descriptors_;
-  UniquePipelineLayout layout_;
-  UniquePipeline pipeline_;
+  FacePass pass_;
 };
 
 }  // namespace likeness::engine

@@ -1,9 +1,12 @@
 #include "engine/mesh_pipeline.h"
 
 #include <array>
+#include <stdexcept>
 
 #include "engine/context.h"
 #include "engine/vk_check.h"
+#include "shaders/face_frag.spv.h"
+#include "shaders/face_vert.spv.h"
 
 namespace likeness::engine {
 
@@ -97,6 +100,60 @@ UniquePipeline make_mesh_pipeline(Context& context, const MeshPipelineDesc& desc
   VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   context.set_name(pipeline, VK_OBJECT_TYPE_PIPELINE, name);
   return UniquePipeline(context.device(), pipeline);
+}
+
+FacePass make_face_pass(Context& context, VkSampler sampler, VkImageView albedo, VkSampleCountFlagBits samples,
+                        VkFormat color_format, VkFormat depth_format, const std::string& name) {
+  FacePass pass;
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  pass.descriptors = make_single_descriptor_set(context, {&binding, 1}, name);
+  const VkDescriptorImageInfo image_info{sampler, albedo, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = pass.descriptors.set;
+  write.dstBinding = 0;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image_info;
+  vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+
+  pass.layout = make_pipeline_layout(context, pass.descriptors.layout,
+                                     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                                     sizeof(gpu::FaceParams), name + "_pipeline_layout");
+  const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_face_vert, "face_vert");
+  const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_face_frag, "face_frag");
+  const std::array<VkVertexInputBindingDescription, 2> bindings{{
+      {0, 16, VK_VERTEX_INPUT_RATE_VERTEX},  // deformed positions (compute output)
+      {1, 8, VK_VERTEX_INPUT_RATE_VERTEX},   // texture coordinates
+  }};
+  const std::array<VkVertexInputAttributeDescription, 2> attributes{{
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {1, 1, VK_FORMAT_R32G32_SFLOAT, 0},
+  }};
+  MeshPipelineDesc desc;
+  desc.vertex = vert;
+  desc.fragment = frag;
+  desc.layout = pass.layout;
+  desc.bindings = bindings;
+  desc.attributes = attributes;
+  desc.samples = samples;
+  desc.color_format = color_format;
+  desc.depth_format = depth_format;
+  pass.pipeline = make_mesh_pipeline(context, desc, name + "_pipeline");
+  return pass;
+}
+
+void record_face_draw(VkCommandBuffer cmd, const FacePass& pass, VkPipeline pipeline, const gpu::FaceParams& params,
+                      std::span<const VkBuffer> vertex_buffers, VkBuffer indices, uint32_t index_count) {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 1, &pass.descriptors.set, 0, nullptr);
+  vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params),
+                     &params);
+  static constexpr std::array<VkDeviceSize, 4> kNoOffsets{};  // every buffer from its start
+  if (vertex_buffers.size() > kNoOffsets.size()) throw std::logic_error("record_face_draw: too many vertex buffers");
+  vkCmdBindVertexBuffers(cmd, 0, uint32_t(vertex_buffers.size()), vertex_buffers.data(), kNoOffsets.data());
+  vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
 }
 
 }  // namespace likeness::engine

@@ -9,6 +9,8 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/handles.h"
+#include "engine/pipeline.h"
+#include "shared/face_params.h"
 
 namespace likeness::engine {
 
@@ -33,5 +35,23 @@ VkSampleCountFlagBits pick_sample_count(uint32_t wanted, VkSampleCountFlags supp
 
 // A linear, clamp-to-edge sampler without mipmaps (textures here are drawn near 1:1).
 UniqueSampler make_linear_sampler(Context& context, const std::string& name);
+
+// The textured face pass that FaceRenderer and AvatarRenderer both draw: the albedo bound at
+// binding 0 for the fragment shader, gpu::FaceParams pushed to both stages, and the face
+// shaders' pipeline over the deformed mesh (binding 0: the motion pass's vec4 positions,
+// binding 1: vec2 texture coordinates), depth-tested. Other pipelines may share its layout.
+struct FacePass {
+  SingleDescriptorSet descriptors;
+  UniquePipelineLayout layout;
+  UniquePipeline pipeline;
+};
+// `name` prefixes the objects' debug names (NAME_pipeline_layout, NAME_pipeline).
+FacePass make_face_pass(Context& context, VkSampler sampler, VkImageView albedo, VkSampleCountFlagBits samples,
+                        VkFormat color_format, VkFormat depth_format, const std::string& name);
+
+// Inside a rendering: binds `pipeline` (the face pass's or one on its layout) with the pass's
+// descriptor set and `params`, binds `vertex_buffers` from binding 0 and draws the indexed mesh.
+void record_face_draw(VkCommandBuffer cmd, const FacePass& pass, VkPipeline pipeline, const gpu::FaceParams& params,
+                      std::span<const VkBuffer> vertex_buffers, VkBuffer indices, uint32_t index_count);
 
 }  // namespace likeness::engine

@@ -143,6 +143,7 @@ struct Mp4Writer::Impl {
     audio->time_base = AVRational{1, format.audio_rate};
     if (container->oformat->flags & AVFMT_GLOBALHEADER) audio->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     check(avcodec_open2(audio.get(), codec, nullptr), where() + ": opening the AAC encoder");
+    if (audio->frame_size <= 0) throw Error(where() + ": the AAC encoder gives no frame size");
     audio_stream = avformat_new_stream(container, nullptr);
     if (audio_stream == nullptr) throw Error(where() + ": cannot add an audio stream");
     audio_stream->time_base = audio->time_base;
@@ -150,16 +151,14 @@ struct Mp4Writer::Impl {
     sound.reset(av_frame_alloc());
   }
 
-  // Encodes `count` pending samples as one AAC frame.
-  void send_audio(int count) {
+  // Encodes `count` samples from `samples` as one AAC frame.
+  void send_audio(const float* samples, int count) {
     sound->format = audio->sample_fmt;
     sound->sample_rate = audio->sample_rate;
     check(av_channel_layout_copy(&sound->ch_layout, &audio->ch_layout), where() + ": audio frame");
     sound->nb_samples = count;
     check(av_frame_get_buffer(sound.get(), 0), where() + ": audio frame");
-    auto* plane = reinterpret_cast<float*>(sound->data[0]);
-    std::copy(pending.begin(), pending.begin() + count, plane);
-    pending.erase(pending.begin(), pending.begin() + count);
+    std::copy(samples, samples + count, reinterpret_cast<float*>(sound->data[0]));
     sound->pts = samples_sent;
     samples_sent += count;
     encode(audio.get(), audio_stream, sound.get());
@@ -173,7 +172,11 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Format& format)
   m.path = path;
   m.format = format;
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  m.temporary = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + ".mp4");
+  // Appended piece by piece: GCC 12 at -O3 warns falsely (-Wrestrict) on "." + std::string.
+  std::string name = path.filename().string();
+  name.insert(name.begin(), '.');
+  name += ".tmp-" + std::to_string(::getpid()) + ".mp4";
+  m.temporary = dir / name;
   av_log_set_level(AV_LOG_ERROR);  // x264 and the muxer report statistics at the info level
   check(avformat_alloc_output_context2(&m.container, nullptr, "mp4", m.temporary.c_str()), m.where() + ": MP4 muxer");
   m.open_video();
@@ -212,8 +215,13 @@ void Mp4Writer::add_audio(std::span<const int16_t> mono) {
   if (m.finished) throw Error(m.where() + ": add_audio after finish");
   if (!m.audio) throw Error(m.where() + ": audio given to a video opened without an audio track");
   for (int16_t s : mono) m.pending.push_back(float(s) / 32768.0f);
-  const int frame_size = m.audio->frame_size;
-  while (int(m.pending.size()) >= frame_size) m.send_audio(frame_size);
+  // Whole AAC frames are encoded from a moving start and the rest moved to the front once per
+  // call: erasing each frame from the front would move the whole remainder each time, quadratic
+  // in the length of one long call (a whole utterance's audio is given at once).
+  const size_t frame_size = size_t(m.audio->frame_size);
+  size_t start = 0;
+  for (; m.pending.size() - start >= frame_size; start += frame_size) m.send_audio(m.pending.data() + start, int(frame_size));
+  m.pending.erase(m.pending.begin(), m.pending.begin() + std::ptrdiff_t(start));
 }
 
 void Mp4Writer::finish() {
@@ -225,7 +233,8 @@ void Mp4Writer::finish() {
       // The encoder takes a short last frame when it says so; else the tail is padded with silence.
       if (!(m.audio->codec->capabilities & AV_CODEC_CAP_SMALL_LAST_FRAME))
         m.pending.resize(size_t(m.audio->frame_size), 0.0f);
-      m.send_audio(int(m.pending.size()));
+      m.send_audio(m.pending.data(), int(m.pending.size()));
+      m.pending.clear();
     }
     m.encode(m.audio.get(), m.audio_stream, nullptr);
   }

@@ -11,6 +11,7 @@
 #include <opencv2/videoio.hpp>
 
 extern "C" {
+#include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 }
 
@@ -95,6 +96,77 @@ TEST(Mp4Writer, FramesAndAudioArriveAsWritten) {
   for (cv::Mat image; capture.read(image);) levels.push_back(cv::mean(image)[0]);
   ASSERT_EQ(levels.size(), size_t(frames));
   for (int f = 0; f < frames; ++f) EXPECT_NEAR(levels[size_t(f)], 30 + 4 * f, 3.0) << "frame " << f;
+}
+
+// Every audio sample of the file, decoded by FFmpeg (mono float planar, as the writer encodes it;
+// the decoder drops the encoder's priming samples as the file's edit list says).
+std::vector<float> decode_audio(const fs::path& path) {
+  AVFormatContext* in = nullptr;
+  std::vector<float> out;
+  if (avformat_open_input(&in, path.c_str(), nullptr, nullptr) != 0) return out;
+  avformat_find_stream_info(in, nullptr);
+  const int index = av_find_best_stream(in, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
+  const AVCodec* codec = index >= 0 ? avcodec_find_decoder(in->streams[index]->codecpar->codec_id) : nullptr;
+  AVCodecContext* decoder = codec ? avcodec_alloc_context3(codec) : nullptr;
+  AVPacket* packet = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  if (decoder && avcodec_parameters_to_context(decoder, in->streams[index]->codecpar) >= 0 &&
+      avcodec_open2(decoder, codec, nullptr) == 0) {
+    const auto drain = [&] {
+      while (avcodec_receive_frame(decoder, frame) == 0) {
+        EXPECT_EQ(frame->format, AV_SAMPLE_FMT_FLTP);
+        const auto* samples = reinterpret_cast<const float*>(frame->data[0]);
+        out.insert(out.end(), samples, samples + frame->nb_samples);
+      }
+    };
+    while (av_read_frame(in, packet) >= 0) {
+      if (packet->stream_index == index && avcodec_send_packet(decoder, packet) == 0) drain();
+      av_packet_unref(packet);
+    }
+    avcodec_send_packet(decoder, nullptr);
+    drain();
+  }
+  av_frame_free(&frame);
+  av_packet_free(&packet);
+  avcodec_free_context(&decoder);
+  avformat_close_input(&in);
+  return out;
+}
+
+// A long utterance's audio given in one call (as `likeness say` does): every sample reaches the
+// file, in order. The tone's pitch steps every second, so samples lost, repeated or shifted
+// anywhere along it would show as a poor match to the input.
+TEST(Mp4Writer, LongAudioInOneCallIsWrittenWhole) {
+  const fs::path path = output_dir() / "long_audio.mp4";
+  const int rate = 22050, seconds = 30;
+  std::vector<int16_t> audio(size_t(rate) * seconds);
+  double phase = 0;
+  for (size_t i = 0; i < audio.size(); ++i) {
+    phase += 2.0 * M_PI * (300.0 + 40.0 * double(i / size_t(rate))) / rate;
+    audio[i] = int16_t(std::lround(8000.0 * std::sin(phase)));
+  }
+  Mp4Writer writer(path, {16, 16, 1, 30, rate});
+  writer.add_audio(audio);
+  for (int f = 0; f < seconds; ++f) writer.add_frame(grey_frame(16, 16, 80));
+  writer.finish();
+
+  const std::vector<float> decoded = decode_audio(path);
+  // AAC codes whole 1024-sample frames: the last one may be padded by up to 1023 samples.
+  ASSERT_GE(decoded.size(), audio.size());
+  EXPECT_LT(decoded.size(), audio.size() + 1024);
+  // Normalised correlation with the input, per second (AAC at 96 kbit/s keeps a tone nearly whole).
+  double worst = 1.0;
+  for (int s = 0; s < seconds; ++s) {
+    double xy = 0, xx = 0, yy = 0;
+    for (size_t i = size_t(s) * rate; i < size_t(s + 1) * rate; ++i) {
+      const double x = audio[i] / 32768.0, y = decoded[i];
+      xy += x * y, xx += x * x, yy += y * y;
+    }
+    worst = std::min(worst, xy / std::sqrt(xx * yy));
+  }
+  EXPECT_GT(worst, 0.99) << "the decoded audio does not follow the input";
+  // The tail beyond the input is the padding: silence.
+  for (size_t i = audio.size(); i < decoded.size(); ++i) ASSERT_LT(std::abs(decoded[i]), 0.02f) << "sample " << i;
 }
 
 TEST(Mp4Writer, VideoWithoutAudio) {
