@@ -68,7 +68,8 @@ target_link_libraries(kiosk_playback PUBLIC likeness_app kiosk_window avatar_aud
 
 # ui/: the interactive tools' windows (CPU-drawn canvas presented through the swapchain) and
 # their window-free editing logic (points editor, calibration windows).
-add_library(kiosk_ui ui/canvas_window.cpp ui/points_editor.cpp ui/landmark_editor.cpp ui/capture_solve.cpp)
+add_library(kiosk_ui ui/canvas_window.cpp ui/points_editor.cpp ui/landmark_editor.cpp ui/capture_solve.cpp
+  ui/overlay_drawing.cpp)
 target_include_directories(kiosk_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_ui PUBLIC kiosk_window avatar_photo avatar_mesh calib ${OpenCV_LIBS} PRIVATE glfw likeness_warnings)
 # likeness points: the feature-point editor for `likeness build --points`; likeness calib

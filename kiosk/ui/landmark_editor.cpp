@@ -9,16 +9,18 @@
 
 #include "avatar/common/error.h"
 #include "calib/refraction.h"
+#include "kiosk/ui/overlay_drawing.h"
 
 namespace likeness::ui {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-cv::Point to_pixel(const calib::Vec2& p) { return {int(std::lround(p.x())), int(std::lround(p.y()))}; }
+cv::Point to_pixel(const calib::Vec2& p) { return ui::to_pixel(p.x(), p.y()); }
 
+// Text on the projector's dark image: no outline needed.
 void put_text(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& colour, double size = 0.55) {
-  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, size, colour, 1, cv::LINE_AA);
+  put_label(image, text, at, colour, size, false);
 }
 
 // Residual colours (RGBA): green within half the accept limit, yellow within it, red above.
@@ -271,7 +273,7 @@ cv::Mat LandmarkEditor::draw() const {
     const int arm = 9;
     cv::line(view, c - cv::Point(arm, 0), c + cv::Point(arm, 0), colour, 1, cv::LINE_8);
     cv::line(view, c - cv::Point(0, arm), c + cv::Point(0, arm), colour, 1, cv::LINE_8);
-    if (int(i) == selected_) cv::circle(view, c, arm + 4, cv::Scalar(0, 255, 255, 255), 1, cv::LINE_AA);
+    if (int(i) == selected_) draw_selection_ring(view, c, arm + 4, cv::Scalar(0, 255, 255, 255));
     char text[32];
     if (residual >= 0)
       std::snprintf(text, sizeof text, "%.2f", residual);

@@ -10,6 +10,7 @@
 
 #include "avatar/common/error.h"
 #include "avatar/photo/face_fit.h"
+#include "kiosk/ui/overlay_drawing.h"
 
 namespace likeness::ui {
 namespace {
@@ -24,12 +25,9 @@ cv::Scalar group_colour(int index) {
   return {80, 80, 255};                    // mouth: red
 }
 
-cv::Point to_pixel(cv::Point2d p) { return {int(std::lround(p.x)), int(std::lround(p.y))}; }
-
+// Status text over the photo: outlined, so it reads over any photo.
 void put_text(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& colour, double size = 0.45) {
-  // A dark outline keeps text readable over any photo.
-  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, size, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, size, colour, 1, cv::LINE_AA);
+  put_label(image, text, at, colour, size, true);
 }
 
 }  // namespace
@@ -239,7 +237,7 @@ cv::Mat PointsEditor::draw() const {
     const cv::Point c = to_pixel(view_.to_view({points_.xy(i, 0), points_.xy(i, 1)}));
     cv::circle(view, c, 4, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
     cv::circle(view, c, 3, group_colour(i), cv::FILLED, cv::LINE_AA);
-    if (i == selected_) cv::circle(view, c, 8, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
+    if (i == selected_) draw_selection_ring(view, c, 8, cv::Scalar(0, 255, 255));
   }
 
   // Status lines: the selection, then what happened last, then the keys.
