@@ -21,6 +21,11 @@ endif()
 function(likeness_discover_tests target)
   cmake_parse_arguments(ARG "" "RESOURCE_LOCK;ENVIRONMENT" "LABELS" ${ARGN})
   gtest_discover_tests(${target} TEST_LIST ${target}_tests DISCOVERY_TIMEOUT 60)
+  # The sanitizer run of ./run test builds only these (target unit_tests), not the CLI and the
+  # vulkan/golden/window/data test programs it would never run.
+  if("unit" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY LIKENESS_UNIT_TEST_TARGETS ${target})
+  endif()
   set(properties "LABELS \"${ARG_LABELS}\"")
   if(ARG_RESOURCE_LOCK)
     string(APPEND properties " RESOURCE_LOCK \"${ARG_RESOURCE_LOCK}\"")
@@ -57,3 +62,8 @@ add_subdirectory(eval)
 add_subdirectory(calib)
 add_subdirectory(photo)
 add_subdirectory(ui)
+
+# Every executable holding `unit` tests, for builds that run only those (the ASan preset).
+get_property(likeness_unit_test_targets GLOBAL PROPERTY LIKENESS_UNIT_TEST_TARGETS)
+add_custom_target(unit_tests)
+add_dependencies(unit_tests ${likeness_unit_test_targets})

@@ -25,6 +25,12 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--tree-min-occupancy", options->hmm.tree_min_occupancy,
                   "Tree clustering: least video frames per tied state")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--phone-states", options->hmm.segment_states,
+                  "Emitting states per phone model (training on acoustic phone segments)")
+      ->capture_default_str()->check(CLI::Range(1, 8));
+  cmd->add_option("--silence-states", options->hmm.silence_states,
+                  "Emitting states of the SIL model (training on acoustic phone segments)")
+      ->capture_default_str()->check(CLI::Range(1, 12));
   cmd->footer("Example: likeness train --data ../shared/data/grid-s1 --out models/grid-s1 --limit 50");
   cmd->callback([options] {
     options->log = [](const std::string& line) { std::fprintf(stderr, "[train] %s\n", line.c_str()); };
