@@ -70,32 +70,13 @@ void save_calibration(const Calibration& c, const std::filesystem::path& path) {
 }
 
 Calibration parse_calibration(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(source + ": not a calibration file (JSON error at byte " + std::to_string(e.byte) + ")");
-  }
+  const json j = parse_calib_json(text, source, "likeness-calibration", "calibration", kCalibrationFileVersion);
   const FieldReader rd{source};
-  if (!j.is_object() || !j.contains("format") || j["format"] != "likeness-calibration")
-    throw Error(source + ": not a likeness calibration file (no \"format\": \"likeness-calibration\")");
-  const int version = rd.integer(j, "version", "");
-  if (version != kCalibrationFileVersion)
-    throw Error(source + ": calibration file version " + std::to_string(version) + " is not supported (this build reads " +
-                std::to_string(kCalibrationFileVersion) + ")");
   Calibration c;
   const json& p = rd.at(j, "projector", "");
   c.projector_name = rd.text(p, "name", "projector.");
   auto& in = c.projector.intrinsics;
-  in.width = rd.integer(p, "width", "projector.");
-  in.height = rd.integer(p, "height", "projector.");
-  if (in.width < 2 || in.height < 2 || in.width > 16384 || in.height > 16384)
-    rd.fail("projector.width/height", "is not a usable resolution");
-  in.fx = rd.number(p, "fx", "projector.");
-  in.fy = rd.number(p, "fy", "projector.");
-  in.cx = rd.number(p, "cx", "projector.");
-  in.cy = rd.number(p, "cy", "projector.");
-  if (in.fx <= 0 || in.fy <= 0) rd.fail("projector.fx/fy", "must be positive");
+  in = read_pinhole(rd, p, 2);
   const auto dist = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");
   if (dist.norm() != 0) rd.fail("projector.distortion", "must be zero (distortion is not modelled)");
   const auto r = rd.vector(rd.at(p, "rotation", "projector."), 9, "projector.rotation");

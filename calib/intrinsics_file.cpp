@@ -41,32 +41,14 @@ bool is_intrinsics_file(const std::string& text) {
 }
 
 IntrinsicsFile parse_intrinsics_file(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(source + ": not a projector intrinsics file (JSON error at byte " + std::to_string(e.byte) + ")");
-  }
-  if (!j.is_object() || !j.contains("format") || j["format"] != "likeness-projector-intrinsics")
-    throw Error(source + ": not a likeness projector intrinsics file (no \"format\": \"likeness-projector-intrinsics\")");
+  const json j =
+      parse_calib_json(text, source, "likeness-projector-intrinsics", "projector intrinsics", kIntrinsicsFileVersion);
   const FieldReader rd{source};
-  const int version = rd.integer(j, "version", "");
-  if (version != kIntrinsicsFileVersion)
-    throw Error(source + ": projector intrinsics file version " + std::to_string(version) +
-                " is not supported (this build reads " + std::to_string(kIntrinsicsFileVersion) + ")");
   IntrinsicsFile f;
   const json& p = rd.at(j, "projector", "");
   f.projector_name = rd.text(p, "name", "projector.");
   auto& in = f.fit.intrinsics;
-  in.width = rd.integer(p, "width", "projector.");
-  in.height = rd.integer(p, "height", "projector.");
-  if (in.width < 16 || in.height < 16 || in.width > 16384 || in.height > 16384)
-    rd.fail("projector.width/height", "is not a usable resolution");
-  in.fx = rd.number(p, "fx", "projector.");
-  in.fy = rd.number(p, "fy", "projector.");
-  in.cx = rd.number(p, "cx", "projector.");
-  in.cy = rd.number(p, "cy", "projector.");
-  if (in.fx <= 0 || in.fy <= 0) rd.fail("projector.fx/fy", "must be positive");
+  in = read_pinhole(rd, p, 16);
   if (in.cx < -0.5 || in.cy < -0.5 || in.cx > in.width - 0.5 || in.cy > in.height - 0.5)
     rd.fail("projector.cx/cy", "lies outside the image");
   const auto d = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");

@@ -1,6 +1,7 @@
 #pragma once
-// Reading the calib files (calibration.json, projector intrinsics): field access that names the
-// file and the field in every error.
+// Reading the calib files (calibration.json, projector intrinsics): the JSON document with its
+// format and version checked, field access that names the file and the field in every error,
+// and the pinhole block both files share.
 #include <cmath>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "avatar/common/error.h"
+#include "calib/geometry.h"
 
 namespace likeness::calib {
 
@@ -51,5 +53,40 @@ struct FieldReader {
   }
 };
 
+// Parses `text` as a calib file of `format` (e.g. "likeness-calibration") at `version`; `kind`
+// names it in errors ("calibration", "projector intrinsics"): not JSON, another format, another
+// version.
+inline nlohmann::json parse_calib_json(const std::string& text, const std::string& source, const std::string& format,
+                                       const std::string& kind, int version) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(source + ": not a " + kind + " file (JSON error at byte " + std::to_string(e.byte) + ")");
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != format)
+    throw Error(source + ": not a likeness " + kind + " file (no \"format\": \"" + format + "\")");
+  const int found = FieldReader{source}.integer(j, "version", "");
+  if (found != version)
+    throw Error(source + ": " + kind + " file version " + std::to_string(found) + " is not supported (this build reads " +
+                std::to_string(version) + ")");
+  return j;
+}
+
+// The "projector" object's width, height, fx, fy, cx, cy: a resolution of min_side..16384 and
+// positive focal lengths.
+inline Intrinsics read_pinhole(const FieldReader& rd, const nlohmann::json& p, int min_side) {
+  Intrinsics in;
+  in.width = rd.integer(p, "width", "projector.");
+  in.height = rd.integer(p, "height", "projector.");
+  if (in.width < min_side || in.height < min_side || in.width > 16384 || in.height > 16384)
+    rd.fail("projector.width/height", "is not a usable resolution");
+  in.fx = rd.number(p, "fx", "projector.");
+  in.fy = rd.number(p, "fy", "projector.");
+  in.cx = rd.number(p, "cx", "projector.");
+  in.cy = rd.number(p, "cy", "projector.");
+  if (in.fx <= 0 || in.fy <= 0) rd.fail("projector.fx/fy", "must be positive");
+  return in;
+}
 
 }  // namespace likeness::calib

@@ -24,6 +24,7 @@ target_sources(likeness PRIVATE cli/cmd_calib_intrinsics.cpp)
 # likeness project: the avatar through the warp map onto the glass face (needs calib/ and the photo avatar).
 target_sources(likeness PRIVATE cli/cmd_project.cpp)
 target_link_libraries(likeness PRIVATE calib)
+target_link_libraries(likeness PRIVATE calib_engine)  # calib simulate / capture --simulated: the camera view through the engine
 # likeness eval (avatar/eval): synthesized motion against the real video of the same sentence.
 target_sources(likeness PRIVATE cli/cmd_eval.cpp)
 target_link_libraries(likeness PRIVATE avatar_eval)
@@ -57,12 +58,13 @@ target_link_libraries(kiosk_window PUBLIC engine avatar_common glfw PRIVATE X11:
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG_ENCODE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
-add_library(kiosk_media media/mp4_writer.cpp media/audio_player.cpp)
+add_library(kiosk_media media/mp4_writer.cpp media/rgba_to_yuv.cpp media/audio_player.cpp)
 target_include_directories(kiosk_media PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_media PUBLIC avatar_common PRIVATE PkgConfig::FFMPEG_ENCODE PkgConfig::SDL2 likeness_warnings)
 
 # playback/: an avatar speaking live in a window, driven by the audio clock.
 add_library(kiosk_playback playback/live_playback.cpp)
+target_sources(kiosk_playback PRIVATE playback/clocked_playback.cpp)  # the audio-clocked loop, also for likeness project --window
 target_include_directories(kiosk_playback PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_playback PUBLIC likeness_app kiosk_window avatar_audio PRIVATE kiosk_media glfw likeness_warnings)
 

@@ -17,11 +17,11 @@
 #include "calib/intrinsics_file.h"
 #include "calib/manual_solve.h"
 #include "calib/pictures.h"
+#include "calib/sim_rig_engine.h"
 #include "calib/simulate.h"
 #include "calib/surface_export.h"
 #include "calib/warp_map.h"
 #include "engine/context.h"
-#include "engine/warp_pass.h"
 #include "kiosk/cli/commands.h"
 
 namespace likeness::cli {
@@ -41,7 +41,7 @@ void parse_size(const std::string& text, int& w, int& h, const char* what) {
 void add_simulate(CLI::App& calib_cmd) {
   struct Options {
     std::string preset = "nominal", json, out, mesh, model = "apparent", projector = "640x400", camera = "800x600";
-    std::string intrinsics;
+    std::string intrinsics, renderer = "engine";
     uint64_t seed = 1;
     double incidence = 10.0;
     bool free_focal = false, free_centre = false;
@@ -64,6 +64,9 @@ void add_simulate(CLI::App& calib_cmd) {
   cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
   cmd->add_option("--intrinsics", o->intrinsics,
                   "Projector intrinsics file (likeness calib intrinsics) for the solve instead of the true ones");
+  cmd->add_option("--renderer", o->renderer,
+                  "Who renders the camera's view: engine (Vulkan pass) or cpu (the per-pixel reference)")
+      ->capture_default_str();
   cmd->footer("Example: likeness calib simulate --preset nominal --json nominal.json --out sim/");
   cmd->callback([o] {
     calib::SimSettings s = calib::SimSettings::preset(o->preset);
@@ -89,7 +92,13 @@ void add_simulate(CLI::App& calib_cmd) {
       if (o->free_centre) { guess.cx += 0.02 * guess.width; guess.cy -= 0.02 * guess.height; }
       guess_ptr = &guess;
     }
-    const calib::SimRun run = calib::run_simulation(s, surface, solve, guess_ptr);
+    std::unique_ptr<engine::Context> context;
+    calib::GeometryRenderer geometry;  // empty: the CPU reference
+    if (calib::parse_sim_renderer(o->renderer) == calib::SimRenderer::Engine) {
+      context = std::make_unique<engine::Context>();
+      geometry = calib::engine_geometry(*context);
+    }
+    const calib::SimRun run = calib::run_simulation(s, surface, solve, guess_ptr, {}, geometry);
     const auto& r = run.report;
     std::printf("decode: %.1f%% of lit pixels valid, %.3f%% gross errors, sub-pixel RMS %.3f px (integer %.3f px)\n",
                 100 * r.decode_valid, 100 * r.gross_errors, r.corr_rms_px, r.integer_rms_px);
@@ -97,12 +106,14 @@ void add_simulate(CLI::App& calib_cmd) {
                 o->model.c_str(), r.correspondences, r.inliers, r.reproj_rms_px, r.misreg_px);
     std::printf("quality: %s\n", r.quality.grade.c_str());
     for (const auto& reason : r.quality.reasons) std::printf("  - %s\n", reason.c_str());
-    std::printf("time: render %.2f s, decode %.2f s, solve %.2f s\n", r.seconds_render, r.seconds_decode, r.seconds_solve);
+    std::printf("time: render %.2f s (%s), decode %.2f s, solve %.2f s\n", r.seconds_render,
+                context ? context->info().name.c_str() : "cpu", r.seconds_decode, r.seconds_solve);
     if (!o->json.empty()) {
       nlohmann::json j = calib::to_json(r);
       j["preset"] = o->preset;
       j["seed"] = o->seed;
       j["model"] = o->model;
+      j["renderer"] = o->renderer;
       const std::string text = j.dump(2) + "\n";
       write_file_atomically(o->json, [&](std::ostream& out) { out << text; });
       std::printf("wrote %s\n", o->json.c_str());
@@ -156,90 +167,6 @@ void add_simulate(CLI::App& calib_cmd) {
   });
 }
 
-
-// The texture-space checker with a cross at each landmark's texture coordinate.
-RgbaImage verify_texture(const calib::Surface& surface, uint32_t size) {
-  RgbaImage tex = make_uv_checker(size, 16);
-  cv::Mat m(int(tex.height), int(tex.width), CV_8UC4, tex.pixels.data());
-  for (uint32_t v : calib::prototype_landmark_vertices()) {
-    if (v >= surface.vertex_count()) continue;
-    const cv::Point c(int(surface.uvs[v].x() * size), int(surface.uvs[v].y() * size));
-    const int arm = int(size / 64);
-    cv::line(m, c - cv::Point(arm, 0), c + cv::Point(arm, 0), cv::Scalar(255, 255, 255, 255), 2);
-    cv::line(m, c - cv::Point(0, arm), c + cv::Point(0, arm), cv::Scalar(255, 255, 255, 255), 2);
-  }
-  return tex;
-}
-
-void add_verify(CLI::App& calib_cmd) {
-  struct Options {
-    std::string calibration, mesh, output, preset;
-    uint32_t texture_size = 1024;
-  };
-  auto o = std::make_shared<Options>();
-  auto* cmd = calib_cmd.add_subcommand(
-      "verify", "Render the texture-space checker and landmark crosses through the calibration's warp (offscreen PNG)");
-  cmd->add_option("--calibration", o->calibration, "calibration.json")->required();
-  cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Output PNG (the projector image)")->required();
-  cmd->add_option("--simulated", o->preset,
-                  "Measure against a simulated rig with this preset's true projector: landmark error in "
-                  "projector pixels and mm on the surface");
-  cmd->footer("Example: likeness calib verify --calibration sim/calibration.json -o verify.png --simulated nominal\n"
-              "Projecting on a monitor (--window) and measuring with a real camera are not built yet.");
-  cmd->callback([o] {
-    const calib::Surface surface = surface_from(o->mesh);
-    const calib::Calibration c = calib::load_calibration(o->calibration);
-    calib::check_matches(c, surface.hash, c.output_width(), c.output_height(), o->calibration);
-    const calib::WarpMap map = calib::bake_warp_map(c, surface);
-    const RgbaImage tex = verify_texture(surface, o->texture_size);
-    engine::Context context;
-    engine::Pixels px;
-    try {
-      px = engine::render_warp_offscreen(context, {uint32_t(map.width), uint32_t(map.height), map.uvm},
-                                         {tex.width, tex.height, tex.pixels});
-    } catch (const std::invalid_argument& e) {
-      throw Error(e.what());
-    }
-    save_png({px.width, px.height, px.rgba}, o->output);
-    std::printf("wrote %s (%ux%u, %zu of %u pixels on the surface, %s)\n", o->output.c_str(), px.width, px.height,
-                map.valid_count(), px.width * px.height, context.info().name.c_str());
-    if (o->preset.empty()) return;
-    calib::SimSettings s = calib::SimSettings::preset(o->preset);
-    s.projector_width = c.output_width();
-    s.projector_height = c.output_height();
-    const calib::SimRig rig = calib::make_sim_rig(s, surface);
-    // The true projector's view gives, for the pixel where the calibration puts a landmark, the
-    // surface point that really lights up there: its distance to the landmark is the error in mm.
-    const calib::SurfaceView truth_view = calib::view_surface(
-        surface, c.output_width(), c.output_height(), rig.projector.pose.centre(),
-        [&](const calib::Vec3& x, calib::Vec2& p) { return calib::project_through_glass(rig.projector, rig.glass, x, p); });
-    double sum_px = 0, sum_mm = 0;
-    int n = 0;
-    for (uint32_t v : calib::prototype_landmark_vertices()) {
-      calib::Vec2 cal, tru;
-      if (!calib::project_with_model(c.projector, c.glass, c.model, surface.positions[v], cal) ||
-          !calib::project_through_glass(rig.projector, rig.glass, surface.positions[v], tru) ||
-          !c.projector.intrinsics.contains(cal))
-        continue;
-      // The surface's local mm per projector pixel (the true projector's view, finite
-      // differences at the nearest pixel) turns the pixel error into mm on the surface.
-      const int x0 = int(std::lround(cal.x())), y0 = int(std::lround(cal.y()));
-      if (x0 < 0 || y0 < 0 || x0 + 1 >= truth_view.width || y0 + 1 >= truth_view.height) continue;
-      if (!truth_view.hit(x0, y0) || !truth_view.hit(x0 + 1, y0) || !truth_view.hit(x0, y0 + 1)) continue;
-      const calib::Vec3 p00 = truth_view.point[truth_view.index(x0, y0)];
-      const calib::Vec3 dx = truth_view.point[truth_view.index(x0 + 1, y0)] - p00;
-      const calib::Vec3 dy = truth_view.point[truth_view.index(x0, y0 + 1)] - p00;
-      const calib::Vec2 e = cal - tru;
-      sum_mm += (dx * e.x() + dy * e.y()).norm();
-      sum_px += (cal - tru).norm();
-      ++n;
-    }
-    if (n == 0) throw Error("verify: no landmark lands on the surface under this calibration");
-    std::printf("landmarks: %d, mean error %.3f px on the projector, %.3f mm on the surface\n", n, sum_px / n,
-                sum_mm / n);
-  });
-}
 
 void add_export_surface(CLI::App& calib_cmd) {
   struct Options {
@@ -339,7 +266,7 @@ void add_calib_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("calib", "Projector calibration for a face engraved in a glass block");
   cmd->require_subcommand(1);
   add_simulate(*cmd);
-  add_verify(*cmd);
+  add_calib_verify(*cmd);
   add_manual(*cmd);
   add_export_surface(*cmd);
   add_calib_manual_window(*cmd);

@@ -9,10 +9,12 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/image_io.h"
 #include "avatar/mesh/mesh.h"
 #include "calib/calibration_file.h"
 #include "calib/camera_capture.h"
@@ -22,9 +24,14 @@
 #include "calib/pictures.h"
 #include "calib/refraction.h"
 #include "calib/sim_rig.h"
+#include "calib/sim_rig_engine.h"
 #include "calib/simulate.h"
 #include "calib/surface.h"
 #include "calib/surface_view.h"
+#include "calib/verify_crosses.h"
+#include "calib/warp_map.h"
+#include "engine/context.h"
+#include "engine/warp_pass.h"
 #include "kiosk/cli/commands.h"
 #include "kiosk/ui/canvas_window.h"
 #include "kiosk/ui/capture_solve.h"
@@ -63,7 +70,224 @@ window::WindowOptions projector_window(uint32_t monitor, int width, int height, 
   return wo;
 }
 
+// The verify pattern through the warp, offscreen (the engine's warp pass), as RGBA.
+cv::Mat warp_verify_pattern(engine::Context& context, const calib::WarpMap& map, const RgbaImage& texture) {
+  engine::Pixels px;
+  try {
+    px = engine::render_warp_offscreen(context, {uint32_t(map.width), uint32_t(map.height), map.uvm},
+                                       {texture.width, texture.height, texture.pixels});
+  } catch (const std::invalid_argument& e) {
+    throw Error(e.what());
+  }
+  return cv::Mat(int(px.height), int(px.width), CV_8UC4, px.rgba.data()).clone();
+}
+
+// Against the simulated rig's true projector: where the calibration puts each landmark vs where
+// the true projector does, in projector pixels and (through the true projector's view) in mm.
+void report_against_simulated_truth(const calib::Surface& surface, const calib::Calibration& c, const std::string& preset) {
+  calib::SimSettings s = calib::SimSettings::preset(preset);
+  s.projector_width = c.output_width();
+  s.projector_height = c.output_height();
+  const calib::SimRig rig = calib::make_sim_rig(s, surface);
+  const calib::SurfaceView truth_view = calib::view_surface(
+      surface, c.output_width(), c.output_height(), rig.projector.pose.centre(),
+      [&](const calib::Vec3& x, calib::Vec2& p) { return calib::project_through_glass(rig.projector, rig.glass, x, p); });
+  double sum_px = 0, sum_mm = 0;
+  int n = 0;
+  for (uint32_t v : calib::prototype_landmark_vertices()) {
+    calib::Vec2 cal, tru;
+    if (!calib::project_with_model(c.projector, c.glass, c.model, surface.positions[v], cal) ||
+        !calib::project_through_glass(rig.projector, rig.glass, surface.positions[v], tru) ||
+        !c.projector.intrinsics.contains(cal))
+      continue;
+    // The surface's local mm per projector pixel (the true projector's view, finite
+    // differences at the nearest pixel) turns the pixel error into mm on the surface.
+    const int x0 = int(std::lround(cal.x())), y0 = int(std::lround(cal.y()));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= truth_view.width || y0 + 1 >= truth_view.height) continue;
+    if (!truth_view.hit(x0, y0) || !truth_view.hit(x0 + 1, y0) || !truth_view.hit(x0, y0 + 1)) continue;
+    const calib::Vec3 p00 = truth_view.point[truth_view.index(x0, y0)];
+    const calib::Vec3 dx = truth_view.point[truth_view.index(x0 + 1, y0)] - p00;
+    const calib::Vec3 dy = truth_view.point[truth_view.index(x0, y0 + 1)] - p00;
+    const calib::Vec2 e = cal - tru;
+    sum_mm += (dx * e.x() + dy * e.y()).norm();
+    sum_px += (cal - tru).norm();
+    ++n;
+  }
+  if (n == 0) throw Error("verify: no landmark lands on the surface under this calibration");
+  std::printf("landmarks: %d, mean error %.3f px on the projector, %.3f mm on the surface\n", n, sum_px / n,
+              sum_mm / n);
+}
+
 }  // namespace
+
+void add_calib_verify(CLI::App& calib_cmd) {
+  struct Options {
+    std::string calibration, mesh, output, preset, camera, camera_model, json;
+    uint32_t texture_size = 1024, monitor = 0;
+    bool window = false, windowed = false;
+    double seconds = 0, exposure = -6, gain = 0;
+    int latency_ms = 150, discard = 2;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = calib_cmd.add_subcommand(
+      "verify", "Project the texture-space checker and landmark crosses through the calibration's warp (PNG, the "
+                "projector's monitor) and measure where the crosses land with a camera");
+  cmd->add_option("--calibration", o->calibration, "calibration.json")->required();
+  cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Output PNG (the projector image)")->required();
+  cmd->add_option("--simulated", o->preset,
+                  "Measure against a simulated rig with this preset's true projector: landmark error in "
+                  "projector pixels and mm on the surface; with --camera, the simulated rig's camera is the model");
+  auto* window_flag = cmd->add_flag("--window", o->window, "Show it fullscreen on the projector's monitor (Esc closes)");
+  cmd->add_option("--monitor", o->monitor, "With --window: the projector's monitor")->capture_default_str();
+  cmd->add_flag("--windowed", o->windowed, "With --window: a window of the projector's size instead of fullscreen");
+  cmd->add_option("--seconds", o->seconds, "With --window: close after this many seconds (default: on Esc)")
+      ->check(CLI::NonNegativeNumber);
+  auto* camera_opt = cmd->add_option("--camera", o->camera,
+                                     "Measure with this camera (index, device path or video file): a spot at each "
+                                     "landmark, one at a time, then a dark and a white frame are shown and grabbed");
+  camera_opt->needs(window_flag);
+  cmd->add_option("--camera-model", o->camera_model,
+                  "With --camera: the camera's model and pose relative to the block (a calibration file whose projector "
+                  "entry is the camera)");
+  cmd->add_option("--latency-ms", o->latency_ms, "With --camera: wait after each frame is on screen")
+      ->capture_default_str()->check(CLI::Range(0, 5000));
+  cmd->add_option("--discard", o->discard, "With --camera: buffered camera frames dropped per pattern")
+      ->capture_default_str()->check(CLI::Range(0, 30));
+  cmd->add_option("--exposure", o->exposure, "With --camera: locked exposure (backend units)")->capture_default_str();
+  cmd->add_option("--gain", o->gain, "With --camera: locked gain")->capture_default_str();
+  cmd->add_option("--json", o->json, "With --camera: write the per-landmark errors here");
+  cmd->footer("Examples: likeness calib verify --calibration sim/calibration.json -o verify.png --simulated nominal\n"
+              "          likeness calib verify --calibration rig/calibration.json -o verify.png --window --monitor 1 "
+              "--camera 0 --camera-model camera.json");
+  cmd->callback([o] {
+    const calib::Surface surface = load_calib_surface(o->mesh);
+    const calib::Calibration c = calib::load_calibration(o->calibration);
+    calib::check_matches(c, surface.hash, c.output_width(), c.output_height(), o->calibration);
+    // The camera and its model first: a missing camera or model fails before anything is shown or written.
+    std::optional<calib::VerifyCamera> verify_camera;
+    std::unique_ptr<calib::CameraCapture> camera;
+    if (!o->camera.empty()) {
+      calib::Device cam;
+      calib::GlassFront cam_glass;
+      if (!o->camera_model.empty()) {
+        const calib::Calibration model = calib::load_calibration(o->camera_model);
+        calib::check_matches(model, surface.hash, model.output_width(), model.output_height(), o->camera_model);
+        cam = model.projector;
+        cam_glass = model.glass;
+      } else if (!o->preset.empty()) {
+        const calib::SimRig rig = calib::make_sim_rig(calib::SimSettings::preset(o->preset), surface);
+        cam = rig.camera;
+        cam_glass = rig.glass;
+      } else {
+        throw Error("the camera's model is needed to know where it sees the surface: give --camera-model FILE (or "
+                    "--simulated PRESET for the simulated rig's camera)");
+      }
+      calib::CameraSettings cs;
+      cs.device = o->camera;
+      cs.exposure = o->exposure;
+      cs.gain = o->gain;
+      cs.projector_latency = std::chrono::milliseconds(o->latency_ms);
+      cs.discard_frames = o->discard;
+      camera = std::make_unique<calib::CameraCapture>(cs);
+      std::printf("%s\n", camera->describe().c_str());
+      verify_camera = calib::make_verify_camera(surface, cam, cam_glass);
+    }
+    if (o->window && !o->windowed) {
+      const window::MonitorInfo monitor = monitor_at(o->monitor);
+      if (monitor.width != c.output_width() || monitor.height != c.output_height())
+        std::fprintf(stderr,
+                     "likeness: warning: monitor %u is %dx%d, the calibration is for %dx%d: the image is scaled and "
+                     "misregisters\n",
+                     o->monitor, monitor.width, monitor.height, c.output_width(), c.output_height());
+    }
+
+    const calib::WarpMap map = calib::bake_warp_map(c, surface);
+    const auto& landmarks = calib::prototype_landmark_vertices();
+    cv::Mat shown;
+    std::vector<cv::Mat> measuring;  // with a camera: each landmark's spot alone, then black, then white
+    std::string device;
+    {
+      engine::Context context;
+      device = context.info().name;
+      shown = warp_verify_pattern(context, map, calib::verify_texture(surface, landmarks, o->texture_size, true));
+      if (camera) {
+        for (uint32_t v : landmarks)
+          measuring.push_back(warp_verify_pattern(context, map, calib::verify_spot_texture(surface, v, o->texture_size, c)));
+        measuring.emplace_back(shown.size(), CV_8UC4, cv::Scalar(0, 0, 0, 255));
+        // White wherever the warp puts the surface (nothing is lit off it in use either).
+        cv::Mat white(shown.size(), CV_8UC4, cv::Scalar(0, 0, 0, 255));
+        for (int y = 0; y < map.height; ++y)
+          for (int x = 0; x < map.width; ++x)
+            if (map.valid(x, y)) white.at<cv::Vec4b>(y, x) = cv::Vec4b(255, 255, 255, 255);
+        measuring.push_back(white);
+      }
+    }
+
+    std::optional<calib::VerifyMeasurement> measured;
+    if (o->window) {
+      ui::CanvasWindow window(
+          projector_window(o->monitor, c.output_width(), c.output_height(), o->windowed, "likeness calib verify"));
+      if (camera) {
+        std::vector<cv::Mat> frames = camera->capture(measuring, [&](const cv::Mat& pattern) {
+          for (const ui::UiEvent& e : window.wait_events(0.0))
+            if ((e.type == ui::UiEvent::Type::KeyDown && e.key == ui::Key::Escape) || e.type == ui::UiEvent::Type::Close)
+              throw Error("verify cancelled during the measurement; nothing was written");
+          if (!window.present_and_wait(pattern)) throw Error("the projector window could not show the verify pattern");
+        });
+        const cv::Mat white = frames.back();
+        frames.pop_back();
+        const cv::Mat dark = frames.back();
+        frames.pop_back();
+        measured = calib::measure_verify_crosses(frames, dark, white, surface, *verify_camera, c, landmarks);
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      bool quit = false, dirty = true;
+      while (!quit && !window.should_close()) {
+        for (const ui::UiEvent& e : window.wait_events(dirty ? 0.0 : 0.05)) {
+          if ((e.type == ui::UiEvent::Type::KeyDown && e.key == ui::Key::Escape) || e.type == ui::UiEvent::Type::Close)
+            quit = true;
+          if (e.type == ui::UiEvent::Type::Resized) dirty = true;
+        }
+        if (dirty && window.present(shown)) dirty = false;
+        if (o->seconds > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= o->seconds)
+          quit = true;
+      }
+      std::printf("window: %llu frames presented (%s)\n", static_cast<unsigned long long>(window.frames_presented()),
+                  window.device_name().c_str());
+    }
+
+    RgbaImage out{uint32_t(shown.cols), uint32_t(shown.rows),
+                  std::vector<uint8_t>(shown.data, shown.data + shown.total() * shown.elemSize())};
+    save_png(out, o->output);
+    std::printf("wrote %s (%dx%d, %zu of %d pixels on the surface, %s)\n", o->output.c_str(), shown.cols, shown.rows,
+                map.valid_count(), shown.cols * shown.rows, device.c_str());
+    if (measured) {
+      std::printf("camera: %d of %zu crosses found; error mean %.3f px on the projector (max %.3f), %.3f mm on the "
+                  "surface (max %.3f)\n",
+                  measured->found, measured->crosses.size(), measured->mean_px, measured->max_px, measured->mean_mm,
+                  measured->max_mm);
+      for (const auto& x : measured->crosses)
+        if (!x.found) std::printf("  landmark %u: no cross found near camera pixel (%.1f, %.1f)\n", x.vertex,
+                                  x.camera_expected.x(), x.camera_expected.y());
+      if (!o->json.empty()) {
+        nlohmann::json j;
+        j["found"] = measured->found;
+        j["mean_px"] = measured->mean_px;
+        j["max_px"] = measured->max_px;
+        j["mean_mm"] = measured->mean_mm;
+        j["max_mm"] = measured->max_mm;
+        for (const auto& x : measured->crosses)
+          j["landmarks"].push_back({{"vertex", x.vertex}, {"found", x.found}, {"error_px", x.error_px},
+                                    {"error_mm", x.error_mm}, {"camera", {x.camera_seen.x(), x.camera_seen.y()}}});
+        const std::string text = j.dump(2) + "\n";
+        write_file_atomically(o->json, [&](std::ostream& os) { os << text; });
+      }
+    }
+    if (!o->preset.empty()) report_against_simulated_truth(surface, c, o->preset);
+  });
+}
 
 void add_calib_manual_window(CLI::App& calib_cmd) {
   struct Options {
@@ -177,6 +401,7 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
 void add_calib_capture(CLI::App& calib_cmd) {
   struct Options {
     std::string camera = "0", camera_model, simulated, intrinsics, model = "apparent", name = "projector", out, size, mesh;
+    std::string renderer = "engine";
     double fov = 30.0, exposure = -6, gain = 0;
     int latency_ms = 150, discard = 2;
     uint32_t monitor = 0;
@@ -194,6 +419,9 @@ void add_calib_capture(CLI::App& calib_cmd) {
                                   "Use the simulated rig of this preset (nominal, harsh, ...) for the camera's model, "
                                   "the projector's intrinsics and the glass (a recorded simulated capture)");
   model_opt->excludes(sim_opt);
+  cmd->add_option("--renderer", o->renderer,
+                  "With --simulated: who renders the simulated camera's view of the truth, engine (Vulkan) or cpu")
+      ->capture_default_str();
   cmd->add_option("--monitor", o->monitor, "The projector's monitor (fullscreen there)")->capture_default_str();
   cmd->add_option("--projector", o->size, "Projector resolution WxH; default: the monitor's mode (simulated: the preset's)");
   cmd->add_option("--mesh", o->mesh, "Surface mesh; default: the prototype face")->check(CLI::ExistingFile);
@@ -249,7 +477,12 @@ void add_calib_capture(CLI::App& calib_cmd) {
       width = s.projector_width;
       height = s.projector_height;
       rig = calib::make_sim_rig(s, surface);
-      truth = calib::simulate_geometry(*rig, surface);
+      if (calib::parse_sim_renderer(o->renderer) == calib::SimRenderer::Engine) {
+        engine::Context context;
+        truth = calib::simulate_geometry_engine(context, *rig, surface);
+      } else {
+        truth = calib::simulate_geometry(*rig, surface);
+      }
       camera_view = truth->camera_view;
       in = rig->projector.intrinsics;
       glass = rig->glass;

@@ -1,7 +1,9 @@
 // likeness project: the avatar projected onto the engraved glass face. The animated face is
 // drawn in face space and sampled through the calibration's warp map into the projector's
 // image (kiosk/app/face_space_projection.h); frames go to PNGs and/or a window on the projector's
-// monitor (fullscreen there: the warp's pixels are the projector's pixels).
+// monitor (fullscreen there: the warp's pixels are the projector's pixels). What the face says
+// comes from a motion track, or from --text / --audio, synthesized here and spoken in the window
+// with the audio clock driving the frames (kiosk/playback/clocked_playback.h, as `say --window`).
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -16,9 +18,11 @@
 
 #include "avatar/common/error.h"
 #include "avatar/common/image_io.h"
+#include "avatar/hmm/model_file.h"
 #include "avatar/motion/basis_file.h"
 #include "avatar/photo/avatar_package.h"
 #include "avatar/synth/motion_track.h"
+#include "avatar/synth/synthesize.h"
 #include "avatar/train/model_dir.h"
 #include "calib/calibration_file.h"
 #include "calib/surface.h"
@@ -27,8 +31,11 @@
 #include "kiosk/app/face_space_projection.h"
 #include "kiosk/app/photo_avatar.h"
 #include "kiosk/app/prototype_avatar.h"
+#include "kiosk/app/utterance.h"
 #include "kiosk/cli/commands.h"
+#include "kiosk/cli/utterance_options.h"
 #include "kiosk/media/audio_player.h"
+#include "kiosk/playback/clocked_playback.h"
 #include "kiosk/window/glfw_window.h"
 #include "kiosk/window/swapchain_presenter.h"
 
@@ -56,12 +63,15 @@ struct WindowRun {
   bool fullscreen = false;
   uint32_t monitor = 0;
   double seconds = 0;  // 0: until the track ends (a still: until closed or Esc)
+  bool sound = true;   // with speech: false plays it by the wall clock, silent
 };
 
-// Plays the track (or shows the still) on a window at the track's frame rate by the wall clock
-// (sound stays with `likeness say`). Returns the frames presented.
+// Plays the track (or shows the still) on a window. With `speech` (its audio goes with the
+// track) the audio clock drives the frames and the face speaks; a track alone plays at its frame
+// rate by the wall clock. Returns the frames presented.
 int project_in_window(const app::AvatarAssets& assets, const calib::WarpMap& map, const app::ProjectionView& view,
-                      const synth::MotionTrack* track, std::span<const float> still, const WindowRun& run) {
+                      const synth::MotionTrack* track, std::span<const float> still, const audio::Audio* speech,
+                      const WindowRun& run) {
   window::WindowOptions wo;
   wo.width = uint32_t(map.width);
   wo.height = uint32_t(map.height);
@@ -79,8 +89,20 @@ int project_in_window(const app::AvatarAssets& assets, const calib::WarpMap& map
                  "likeness: warning: the window is %ux%u but the calibration is for %dx%d: the image is scaled and "
                  "misregisters; run the projector's monitor at its native mode\n",
                  size.width, size.height, map.width, map.height);
-  const auto clock = media::make_wall_clock();
   std::vector<float> alphas;
+  if (track && speech) {
+    playback::ClockedOptions clocked;
+    clocked.sound = run.sound;
+    clocked.max_seconds = run.seconds;
+    const playback::PlaybackReport r =
+        playback::play_clocked(win, track->frames(), track->fps, *speech, clocked, [&](int frame) {
+          return projection.present_frame(app::track_pose(*track, frame, alphas), presenter);
+        });
+    std::printf("spoke %.2f s in the window: %d of the track's %d frames shown, %s clock\n", r.seconds,
+                r.track_frames_shown, track->frames(), r.audio_clock ? "audio" : "wall");
+    return r.frames_presented;
+  }
+  const auto clock = media::make_wall_clock();
   int presented = 0;
   clock->start();
   while (!win.should_close()) {
@@ -105,7 +127,10 @@ int project_in_window(const app::AvatarAssets& assets, const calib::WarpMap& map
 
 void add_project_command(CLI::App& app) {
   struct Options {
-    std::string calibration, warp, mesh, avatar, track, png_dir, output;
+    app::UtteranceRequest speech;
+    std::string calibration, warp, mesh, avatar, track, png_dir, output, model;
+    int fps = 30;
+    bool mute = false;
     std::vector<float> alphas;
     uint32_t face_space = 1024, monitor = 0;
     bool window = false, fullscreen = false;
@@ -119,11 +144,19 @@ void add_project_command(CLI::App& app) {
   cmd->add_option("--mesh", o->mesh, "The engraved surface's mesh; default: the prototype face")->check(CLI::ExistingFile);
   cmd->add_option("--avatar", o->avatar, "Avatar folder from `likeness build`; default: the prototype avatar (uv checker)")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--track", o->track, "Motion track (likeness-motion, e.g. from `likeness say --track`): one frame each");
+  auto* track_opt = cmd->add_option("--track", o->track,
+                                    "Motion track (likeness-motion, e.g. from `likeness say --track`): one frame each");
+  add_utterance_options(*cmd, o->speech);  // or say something: synthesized here, spoken with --window
+  for (const char* name : {"--text", "--text-file", "--audio"}) cmd->get_option(name)->excludes(track_opt);
+  cmd->add_option("--model", o->model, "With --text/--audio: model folder; default: the committed GRID s1 models");
+  cmd->add_option("--fps", o->fps, "With --text/--audio: the motion's frame rate")->capture_default_str()
+      ->check(CLI::Range(1, 120));
+  cmd->add_flag("--mute", o->mute, "With --window and speech: no sound (the wall clock drives the face)");
   cmd->add_option("--alphas", o->alphas, "One still pose: mode weights alpha_1,alpha_2,... (without --track)")->delimiter(',');
   cmd->add_option("--png-dir", o->png_dir, "Write every projector frame here (frame_00000.png, ...)");
   cmd->add_option("-o,--output", o->output, "Write the first projector frame as this PNG");
-  cmd->add_flag("--window", o->window, "Show it in a window (the projector's output), Esc to quit");
+  cmd->add_flag("--window", o->window,
+                "Show it in a window (the projector's output), Esc to quit; with --text/--audio it speaks");
   cmd->add_flag("--fullscreen", o->fullscreen, "With --window: fullscreen on --monitor, as the installation runs");
   cmd->add_option("--monitor", o->monitor, "With --window: which monitor (0: primary)")->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "With --window: close after this many seconds (default: the track's end)")
@@ -132,7 +165,9 @@ void add_project_command(CLI::App& app) {
       ->check(CLI::Range(64u, 8192u));
   cmd->footer("Example: likeness say --avatar a --text Hello --track hello.motion -o hello.mp4 &&\n"
               "         likeness project --avatar a --track hello.motion --calibration sim/calibration.json "
-              "--warp sim/warp.warp --png-dir projected/");
+              "--warp sim/warp.warp --png-dir projected/\n"
+              "         likeness project --avatar a --text \"Welcome\" --calibration c.json --warp w.warp --window "
+              "--fullscreen --monitor 1");
   cmd->callback([o] {
     if (o->png_dir.empty() && o->output.empty() && !o->window)
       throw Error("nowhere to put the result: give -o OUT.png, --png-dir DIR and/or --window");
@@ -155,12 +190,23 @@ void add_project_command(CLI::App& app) {
     check_avatar_matches_surface(assets, surface);
     std::optional<synth::MotionTrack> track;
     if (!o->track.empty()) track = synth::load_motion_track(o->track);
+    std::optional<app::Utterance> said;
+    if (!o->speech.text.empty() || !o->speech.text_file.empty() || !o->speech.audio.empty()) {
+      const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
+      const hmm::ModelSet set = hmm::load_model_set(dir.tied());
+      said = app::make_utterance(o->speech);
+      for (const auto& w : said->warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
+      synth::SynthesisOptions synthesis;
+      synthesis.fps = o->fps;
+      track = synth::synthesize_motion(set, said->timing, synthesis);
+    }
 
     app::ProjectionView view;
     view.face_space_size = o->face_space;
     if (o->window) {
       const int shown = project_in_window(assets, map, view, track ? &*track : nullptr, o->alphas,
-                                          {o->fullscreen, o->monitor, o->seconds});
+                                          said ? &said->audio : nullptr,
+                                          {o->fullscreen, o->monitor, o->seconds, !o->mute});
       std::printf("projected in a window: %d frames presented\n", shown);
       if (o->png_dir.empty() && o->output.empty()) return;
     }

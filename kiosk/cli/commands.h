@@ -20,5 +20,7 @@ void add_points_command(CLI::App& app);
 // `calib manual-window` and `calib capture` (cmd_calib_window.cpp), registered by add_calib_command.
 void add_calib_manual_window(CLI::App& calib_cmd);
 void add_calib_capture(CLI::App& calib_cmd);
+// `calib verify` (cmd_calib_window.cpp): offscreen, on the projector's monitor, measured with a camera.
+void add_calib_verify(CLI::App& calib_cmd);
 
 }  // namespace likeness::cli

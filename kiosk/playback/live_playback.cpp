@@ -2,15 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <memory>
 #include <vector>
-
-#include <GLFW/glfw3.h>
 
 #include "avatar/common/error.h"
 #include "engine/context.h"
-#include "kiosk/media/audio_player.h"
+#include "kiosk/playback/clocked_playback.h"
 #include "kiosk/window/swapchain_presenter.h"
 
 namespace likeness::playback {
@@ -28,35 +24,13 @@ PlaybackReport play_in_window(const app::AvatarAssets& assets, const synth::Moti
   app::AvatarScene scene(context, assets, options.view);
   window::SwapchainPresenter presenter(context, scene.frames(), win);
 
-  PlaybackReport report;
-  std::unique_ptr<media::PlaybackClock> clock;
-  if (options.sound) {
-    try {
-      clock = std::make_unique<media::AudioPlayer>(audio.samples, audio.sample_rate);
-      report.audio_clock = true;
-    } catch (const Error& e) {
-      std::fprintf(stderr, "likeness: warning: %s; playing without sound\n", e.what());
-    }
-  }
-  if (!clock) clock = media::make_wall_clock();
-
-  const double end = std::max(audio.duration(), track.frames() / track.fps) + options.tail_seconds;
   std::vector<float> alphas;
-  int last_shown = -1;
-  clock->start();
-  while (!win.should_close()) {
-    glfwPollEvents();
-    if (glfwGetKey(win.handle(), GLFW_KEY_ESCAPE) == GLFW_PRESS) break;
-    report.seconds = clock->seconds();
-    if (report.seconds >= end) break;
-    const int frame = track_frame_at(report.seconds, track.fps, track.frames());
-    if (scene.present_frame(app::track_pose(track, frame, alphas), presenter)) {
-      ++report.frames_presented;
-      if (frame != last_shown) ++report.track_frames_shown;
-      last_shown = frame;
-    }
-  }
-  return report;
+  ClockedOptions clocked;
+  clocked.sound = options.sound;
+  clocked.tail_seconds = options.tail_seconds;
+  return play_clocked(win, track.frames(), track.fps, audio, clocked, [&](int frame) {
+    return scene.present_frame(app::track_pose(track, frame, alphas), presenter);
+  });
 }
 
 }  // namespace likeness::playback

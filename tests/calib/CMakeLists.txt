@@ -79,3 +79,29 @@ set_tests_properties(cli.calib_project_window PROPERTIES LABELS "cli;window" RES
 add_executable(calib_engine_tests sim_rig_engine_test.cpp verify_crosses_test.cpp)
 target_link_libraries(calib_engine_tests PRIVATE calib_engine likeness_test_support GTest::gtest_main likeness_warnings)
 likeness_discover_tests(calib_engine_tests LABELS vulkan ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
+
+# The simulate loop's renderers on the command line; verify with a camera (a missing one is a
+# clear error and nothing is written) and on a window; project speaking in its window (SDL's disk
+# audio driver: the audio clock; an unknown driver: the wall clock with a warning).
+calib_cli_failure(unknown_renderer "unknown renderer 'gpu' \\(cpu, engine\\)" ${likeness} calib simulate --renderer gpu)
+add_test(NAME cli.calib_simulate_cpu_renderer
+  COMMAND sh -c "mkdir -p ${out} && ${likeness} calib simulate --renderer cpu --json ${out}/cpu.json && grep -q '\"renderer\": \"cpu\"' ${out}/cpu.json && grep -q '\"quality\": \"good\"' ${out}/cpu.json")
+add_test(NAME cli.calib_verify_missing_camera
+  COMMAND sh -c "rm -f ${out}/never_verify.png && ${expect} \"no camera at '99'\" -- ${likeness} calib verify --calibration ${out}/sim/calibration.json -o ${out}/never_verify.png --window --camera 99 --simulated nominal && test ! -e ${out}/never_verify.png")
+calib_cli_failure(verify_camera_without_model "the camera's model is needed"
+  ${likeness} calib verify --calibration ${out}/sim/calibration.json -o ${out}/v.png --window --camera 0)
+set_tests_properties(cli.calib_simulate_cpu_renderer cli.calib_verify_missing_camera PROPERTIES LABELS "cli")
+set_tests_properties(cli.calib_verify_missing_camera cli.calib_verify_camera_without_model PROPERTIES
+  DEPENDS cli.calib_simulate_json)
+add_test(NAME cli.calib_verify_window
+  COMMAND sh -c "${likeness} calib verify --calibration ${out}/sim/calibration.json -o ${out}/verify_window.png --window --windowed --seconds 1 | grep -Eq 'window: [1-9][0-9]* frames presented' && test -s ${out}/verify_window.png")
+add_test(NAME cli.calib_project_window_speaks
+  COMMAND sh -c "${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${out}/proj-sim/warp.warp --text 'Hello there' --window | grep -Eq 'spoke [0-9.]+ s in the window: [1-9][0-9]* of the track.s [0-9]+ frames shown, audio clock' && test -s ${out}/project_audio.raw")
+set_tests_properties(cli.calib_project_window_speaks PROPERTIES ENVIRONMENT "SDL_AUDIODRIVER=disk;SDL_DISKAUDIOFILE=${out}/project_audio.raw")
+add_test(NAME cli.calib_project_window_no_audio_device
+  COMMAND sh -c "${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${out}/proj-sim/warp.warp --text 'Hello' --window 2>&1 | tr '\\n' ' ' | grep -Eq 'warning: .*playing without sound.*wall clock'")
+set_tests_properties(cli.calib_project_window_no_audio_device PROPERTIES ENVIRONMENT "SDL_AUDIODRIVER=no_such_driver")
+set_tests_properties(cli.calib_verify_window cli.calib_project_window_speaks cli.calib_project_window_no_audio_device
+  PROPERTIES LABELS "cli;window" RESOURCE_LOCK x_display)
+set_tests_properties(cli.calib_verify_window PROPERTIES DEPENDS cli.calib_simulate_json)
+set_tests_properties(cli.calib_project_window_speaks cli.calib_project_window_no_audio_device PROPERTIES DEPENDS cli.calib_project)

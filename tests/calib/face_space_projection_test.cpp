@@ -65,12 +65,7 @@ calib::Vec2 centroid(const RgbaImage& img, const calib::Vec2& around, int radius
 }
 
 calib::WarpMap map_for(const calib::Surface& s, const calib::Device& projector, const calib::GlassFront& glass) {
-  calib::Calibration c;
-  c.projector = projector;
-  c.glass = glass;
-  c.model = calib::GlassModel::Exact;
-  c.surface_hash = s.hash;
-  return calib::bake_warp_map(c, s);
+  return calib::bake_warp_map(test::calibration_of(projector, glass, calib::GlassModel::Exact), s);
 }
 
 // The rest surface's point under model (x, y), front-most along +z, in the block frame.

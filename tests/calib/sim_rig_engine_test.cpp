@@ -3,6 +3,7 @@
 // what per-vertex refraction costs; a camera moved by 1 mm must not; and the nominal
 // thresholds must hold when the whole loop runs on the engine's render.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -100,9 +101,14 @@ class SimRigEngineTest : public test::VulkanTest {};
 TEST_F(SimRigEngineTest, EngineGeometryAgreesWithTheCpuReference) {
   const auto& surface = test::prototype_surface();
   const calib::SimRig rig = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface);
+  const auto t0 = std::chrono::steady_clock::now();
   const calib::SimCapture cpu = calib::simulate_geometry(rig, surface);
+  const auto t1 = std::chrono::steady_clock::now();
   const calib::SimCapture gpu = calib::simulate_geometry_engine(context(), rig, surface);
-  std::printf("device %s, %u sub-pixel bits\n", context().info().name.c_str(), context().limits().subPixelPrecisionBits);
+  const auto t2 = std::chrono::steady_clock::now();
+  std::printf("device %s, %u sub-pixel bits; geometry: CPU %.3f s, engine %.3f s (pipelines included)\n",
+              context().info().name.c_str(), context().limits().subPixelPrecisionBits,
+              std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
   const Agreement a = compare(cpu, gpu);
   print("engine vs CPU, nominal rig", a);
   EXPECT_GT(a.compared, 100000u);

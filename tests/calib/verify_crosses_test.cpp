@@ -46,14 +46,10 @@ class VerifyCrossesTest : public test::VulkanTest {
   static const calib::Surface& surface() { return test::prototype_surface(); }
 
   calib::Calibration calibration_shifted_by(double dx, double dy) const {
-    calib::Calibration c;
-    c.projector = rig_.projector;
-    c.projector.intrinsics.cx += dx;  // every projected pixel moves by (dx, dy)
-    c.projector.intrinsics.cy += dy;
-    c.glass = rig_.glass;
-    c.model = calib::GlassModel::Exact;
-    c.surface_hash = surface().hash;
-    return c;
+    calib::Device shifted = rig_.projector;
+    shifted.intrinsics.cx += dx;  // every projected pixel moves by (dx, dy)
+    shifted.intrinsics.cy += dy;
+    return test::calibration_of(shifted, rig_.glass, calib::GlassModel::Exact);
   }
 
   // The crosses-only pattern through the calibration's warp (the engine's warp pass), filmed.

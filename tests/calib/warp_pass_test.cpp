@@ -90,11 +90,8 @@ TEST_F(WarpPassTest, SimulatedRigVerifyImageIsGolden) {
   // what `likeness calib verify` projects.
   const auto& surface = test::prototype_surface();
   const calib::SimRig rig = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface);
-  calib::Calibration c;
-  c.projector = rig.projector;
-  c.glass = rig.glass;
-  c.surface_hash = surface.hash;
-  const calib::WarpMap map = calib::bake_warp_map(c, surface);
+  const calib::WarpMap map =
+      calib::bake_warp_map(test::calibration_of(rig.projector, rig.glass, calib::GlassModel::Apparent), surface);
   const RgbaImage tex = make_uv_checker(512, 16);
   const RgbaImage gpu = gpu_warp(context(), map, tex);
   test::Tolerance tol;
