@@ -2,8 +2,10 @@
 // A simulated rig: a virtual projector and a virtual camera in known poses look at the engraved
 // surface inside the glass block. Each projector frame is rendered as the camera would capture
 // it (projector gamma and black level, ambient light, shading, projector shadows, lens blur,
-// sensor noise, 8-bit) by casting the camera's pixels onto the mesh through the glass (exact
-// refraction) on the CPU, so tests can run the real decoder and solver against known truth.
+// sensor noise, 8-bit), so tests can run the real decoder and solver against known truth. What
+// each camera pixel sees comes from simulate_geometry (the CPU reference: the mesh rasterised
+// with exactly refracted vertices, every pixel's point projected exactly) or from the engine
+// (calib/sim_rig_engine.h, what the commands use by default).
 #include <cstdint>
 #include <functional>
 #include <string>
