@@ -7,17 +7,19 @@ get_target_property(_photo_dlib_includes PkgConfig::DLIB INTERFACE_INCLUDE_DIREC
 
 # dlib's frontal face detector, decoded once at build time into a plain serialisation compiled
 # into the library (frontal_detector_embed.cpp: dlib decodes it in 0.75 s on every run otherwise).
+# A build tool, not shipped: optimised (dlib's decoder is slow unoptimised) and without the
+# sanitizers of a sanitized build (they would check dlib's decoder, not our code, and abort the build).
 add_executable(frontal_detector_embed frontal_detector_embed.cpp)
-target_link_libraries(frontal_detector_embed PRIVATE avatar_common PkgConfig::DLIB ${DLIB_LDFLAGS_OTHER} likeness_warnings)
-set_source_files_properties(frontal_detector_embed.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+target_link_libraries(frontal_detector_embed PRIVATE PkgConfig::DLIB ${DLIB_LDFLAGS_OTHER} likeness_warnings)
+target_compile_options(frontal_detector_embed PRIVATE -O2 -fno-sanitize=all)
+target_link_options(frontal_detector_embed PRIVATE -fno-sanitize=all)
 if(_photo_dlib_includes)
   target_include_directories(frontal_detector_embed SYSTEM PRIVATE ${_photo_dlib_includes})
 endif()
 set(_photo_detector_source ${CMAKE_CURRENT_BINARY_DIR}/frontal_detector_data.cpp)
 add_custom_command(
   OUTPUT ${_photo_detector_source}
-  # A sanitized build's tool would report dlib's start-up allocations as leaks: not ours to fix.
-  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:frontal_detector_embed> ${_photo_detector_source}
+  COMMAND $<TARGET_FILE:frontal_detector_embed> ${_photo_detector_source}
   DEPENDS frontal_detector_embed
   COMMENT "Embedding dlib's frontal face detector (decoded once)"
   VERBATIM)

@@ -11,10 +11,10 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include "avatar/common/error.h"
+#include "kiosk/media/rgba_to_yuv.h"
 
 namespace likeness::media {
 namespace {
@@ -65,7 +65,6 @@ struct Mp4Writer::Impl {
   CodecContext video, audio;
   AVStream* video_stream = nullptr;
   AVStream* audio_stream = nullptr;
-  SwsContext* rgba_to_yuv = nullptr;
   Frame picture, sound;
   Packet packet{av_packet_alloc()};
   std::vector<float> pending;  // audio not yet a whole AAC frame
@@ -73,7 +72,6 @@ struct Mp4Writer::Impl {
   bool finished = false;
 
   ~Impl() {
-    sws_freeContext(rgba_to_yuv);
     if (container != nullptr) {
       if (container->pb != nullptr) avio_closep(&container->pb);
       avformat_free_context(container);
@@ -127,9 +125,6 @@ struct Mp4Writer::Impl {
     picture->width = video->width;
     picture->height = video->height;
     check(av_frame_get_buffer(picture.get(), 0), where() + ": video frame");
-    rgba_to_yuv = sws_getContext(video->width, video->height, AV_PIX_FMT_RGBA, video->width, video->height,
-                                 AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-    if (rgba_to_yuv == nullptr) throw Error(where() + ": cannot set up the RGBA to YUV conversion");
   }
 
   void open_audio() {
@@ -203,9 +198,9 @@ void Mp4Writer::add_frame(const RgbaImage& frame) {
     throw Error(m.where() + ": a " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                 " frame for a " + std::to_string(m.format.width) + "x" + std::to_string(m.format.height) + " video");
   check(av_frame_make_writable(m.picture.get()), m.where() + ": video frame");
-  const uint8_t* source[1] = {frame.pixels.data()};
-  const int stride[1] = {int(frame.width) * 4};
-  sws_scale(m.rgba_to_yuv, source, stride, 0, int(frame.height), m.picture->data, m.picture->linesize);
+  rgba_to_yuv420p(frame.pixels.data(), int(frame.width), int(frame.height),
+                  {m.picture->data[0], m.picture->data[1], m.picture->data[2], m.picture->linesize[0],
+                   m.picture->linesize[1], m.picture->linesize[2]});
   m.picture->pts = m.frames++;
   m.encode(m.video.get(), m.video_stream, m.picture.get());
 }

@@ -15,8 +15,8 @@ likeness_discover_tests(kiosk_window_tests LABELS vulkan window RESOURCE_LOCK x_
 # kiosk/media: the MP4 writer, read back with FFmpeg's demuxer and OpenCV's reader.
 find_package(OpenCV REQUIRED COMPONENTS videoio)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
-add_executable(kiosk_media_tests mp4_writer_test.cpp audio_player_test.cpp)
+pkg_check_modules(FFMPEG_PROBE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+add_executable(kiosk_media_tests mp4_writer_test.cpp rgba_to_yuv_test.cpp audio_player_test.cpp)
 target_link_libraries(kiosk_media_tests PRIVATE kiosk_media PkgConfig::FFMPEG_PROBE opencv_videoio GTest::gtest_main likeness_warnings)
 target_compile_definitions(kiosk_media_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 # Under LeakSanitizer, libdbus (which SDL's audio start-up loads) keeps a buffer for the life of
