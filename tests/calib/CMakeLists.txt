@@ -105,3 +105,13 @@ set_tests_properties(cli.calib_verify_window cli.calib_project_window_speaks cli
   PROPERTIES LABELS "cli;window" RESOURCE_LOCK x_display)
 set_tests_properties(cli.calib_verify_window PROPERTIES DEPENDS cli.calib_simulate_json)
 set_tests_properties(cli.calib_project_window_speaks cli.calib_project_window_no_audio_device PROPERTIES DEPENDS cli.calib_project)
+
+# calib verify --window --camera end to end: a recorded simulated camera, a calibration 1.5 px off.
+add_executable(calib_verify_window_tests verify_camera_window_test.cpp)
+target_compile_definitions(calib_verify_window_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
+find_package(OpenCV REQUIRED COMPONENTS videoio)
+target_link_libraries(calib_verify_window_tests PRIVATE calib_engine likeness_test_support opencv_videoio GTest::gtest_main
+                      likeness_warnings)
+add_dependencies(calib_verify_window_tests likeness)
+likeness_discover_tests(calib_verify_window_tests LABELS vulkan window cli RESOURCE_LOCK x_display
+                        ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
