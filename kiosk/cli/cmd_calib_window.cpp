@@ -264,13 +264,15 @@ void add_calib_verify(CLI::App& calib_cmd) {
     std::printf("wrote %s (%dx%d, %zu of %d pixels on the surface, %s)\n", o->output.c_str(), shown.cols, shown.rows,
                 map.valid_count(), shown.cols * shown.rows, device.c_str());
     if (measured) {
-      std::printf("camera: %d of %zu crosses found; error mean %.3f px on the projector (max %.3f), %.3f mm on the "
-                  "surface (max %.3f)\n",
+      std::printf("camera: %d of %zu landmarks measured; error mean %.3f px on the projector (max %.3f), %.3f mm on "
+                  "the surface (max %.3f)\n",
                   measured->found, measured->crosses.size(), measured->mean_px, measured->max_px, measured->mean_mm,
                   measured->max_mm);
       for (const auto& x : measured->crosses)
-        if (!x.found) std::printf("  landmark %u: no cross found near camera pixel (%.1f, %.1f)\n", x.vertex,
-                                  x.camera_expected.x(), x.camera_expected.y());
+        if (!x.found)
+          std::printf("  landmark %u: not measured (no spot seen near camera pixel (%.1f, %.1f), or the camera does not "
+                      "see all around it lit)\n",
+                      x.vertex, x.camera_expected.x(), x.camera_expected.y());
       if (!o->json.empty()) {
         nlohmann::json j;
         j["found"] = measured->found;
