@@ -451,6 +451,7 @@ void add_calib_capture(CLI::App& calib_cmd) {
     if (o->camera_model.empty() && o->simulated.empty())
       throw Error("the camera's model is needed to know what it sees: give --camera-model FILE (or --simulated PRESET "
                   "for a simulated capture)");
+    const calib::SimRenderer renderer = calib::parse_sim_renderer(o->renderer);  // bad input before the camera
     const calib::Surface surface = load_calib_surface(o->mesh);
     calib::CameraSettings cs;
     cs.device = o->camera;
@@ -479,7 +480,7 @@ void add_calib_capture(CLI::App& calib_cmd) {
       width = s.projector_width;
       height = s.projector_height;
       rig = calib::make_sim_rig(s, surface);
-      if (calib::parse_sim_renderer(o->renderer) == calib::SimRenderer::Engine) {
+      if (renderer == calib::SimRenderer::Engine) {
         engine::Context context;
         truth = calib::simulate_geometry_engine(context, *rig, surface);
       } else {

@@ -84,6 +84,8 @@ likeness_discover_tests(calib_engine_tests LABELS vulkan ENVIRONMENT "${LIKENESS
 # clear error and nothing is written) and on a window; project speaking in its window (SDL's disk
 # audio driver: the audio clock; an unknown driver: the wall clock with a warning).
 calib_cli_failure(unknown_renderer "unknown renderer 'gpu' \\(cpu, engine\\)" ${likeness} calib simulate --renderer gpu)
+calib_cli_failure(capture_unknown_renderer "unknown renderer 'gpu'"
+  ${likeness} calib capture --camera /nonexistent.avi --simulated nominal --renderer gpu --out ${out}/never)
 add_test(NAME cli.calib_simulate_cpu_renderer
   COMMAND sh -c "mkdir -p ${out} && ${likeness} calib simulate --renderer cpu --json ${out}/cpu.json && grep -q '\"renderer\": \"cpu\"' ${out}/cpu.json && grep -q '\"quality\": \"good\"' ${out}/cpu.json")
 add_test(NAME cli.calib_verify_missing_camera
