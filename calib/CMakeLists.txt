@@ -24,7 +24,8 @@ add_library(calib
   intrinsics_sim.cpp
   projector_intrinsics.cpp
   intrinsics_file.cpp
-  verify_crosses.cpp)
+  verify_crosses.cpp
+  camera_pose.cpp)
 target_include_directories(calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(calib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(calib PUBLIC avatar_mesh avatar_common Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}

@@ -21,6 +21,7 @@ set_target_properties(likeness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # likeness calib (calib/): projector calibration for the engraved glass face.
 target_sources(likeness PRIVATE cli/cmd_calib.cpp)
 target_sources(likeness PRIVATE cli/cmd_calib_intrinsics.cpp)
+target_sources(likeness PRIVATE cli/cmd_calib_camera_pose.cpp)  # calib camera-pose: the camera's model from clicks
 # likeness project: the avatar through the warp map onto the glass face (needs calib/ and the photo avatar).
 target_sources(likeness PRIVATE cli/cmd_project.cpp)
 target_link_libraries(likeness PRIVATE calib)

@@ -271,6 +271,7 @@ void add_calib_command(CLI::App& app) {
   add_export_surface(*cmd);
   add_calib_manual_window(*cmd);
   add_calib_capture(*cmd);
+  add_calib_camera_pose(*cmd);
   add_calib_intrinsics_command(*cmd);
 }
 

@@ -18,6 +18,7 @@
 #include "avatar/mesh/mesh.h"
 #include "calib/calibration_file.h"
 #include "calib/camera_capture.h"
+#include "calib/camera_pose.h"
 #include "calib/gray_code.h"
 #include "calib/intrinsics_file.h"
 #include "calib/manual_solve.h"
@@ -493,12 +494,7 @@ void add_calib_capture(CLI::App& calib_cmd) {
       const calib::Calibration camera_file = calib::load_calibration(o->camera_model);
       calib::check_matches(camera_file, surface.hash, camera_file.output_width(), camera_file.output_height(),
                            o->camera_model);
-      const calib::Device cam = camera_file.projector;
-      const calib::GlassFront cam_glass = camera_file.glass;
-      camera_view = calib::view_surface(surface, cam.intrinsics.width, cam.intrinsics.height, cam.pose.centre(),
-                                        [&](const calib::Vec3& x, calib::Vec2& p) {
-                                          return calib::project_through_glass(cam, cam_glass, x, p);
-                                        });
+      camera_view = calib::camera_view_of(surface, camera_file);  // calib camera-pose's file, or the simulator's
       glass = camera_file.glass;
       if (!o->size.empty()) parse_wxh(o->size, width, height, "--projector");
       in = ui::intrinsics_from_fov(width, height, o->fov);

@@ -22,5 +22,7 @@ void add_calib_manual_window(CLI::App& calib_cmd);
 void add_calib_capture(CLI::App& calib_cmd);
 // `calib verify` (cmd_calib_window.cpp): offscreen, on the projector's monitor, measured with a camera.
 void add_calib_verify(CLI::App& calib_cmd);
+// `calib camera-pose` (cmd_calib_camera_pose.cpp): the camera's model for --camera-model, from clicks.
+void add_calib_camera_pose(CLI::App& calib_cmd);
 
 }  // namespace likeness::cli
