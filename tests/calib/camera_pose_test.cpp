@@ -3,6 +3,7 @@
 // drives the capture path's camera view and the verify path's reading of where light landed as
 // the simulator's own camera does; too few clicks, a frame of another size, clicks outside the
 // frame and sloppy clicks are refused with the reason.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "avatar/common/error.h"
+#include "calib/calibration_file.h"
 #include "calib/camera_pose.h"
 #include "calib/correspondences.h"
 #include "calib/pose_solver.h"
@@ -283,6 +285,68 @@ TEST(CameraPose, FileDrivesCaptureAndVerifyLikeTheSimulatorsCamera) {
   EXPECT_GT(off.capture_misreg_px, 0.35) << "the negative control should fail the capture bound";
   EXPECT_GT(off.capture_reproj_px, 0.5);
   EXPECT_GT(off.verify_mean_px, 0.4) << "the negative control should fail the verify bound";
+  fs::remove_all(dir);
+}
+
+
+// The command itself, on files like an installer's: one camera frame, the clicks, the camera's
+// intrinsics as a calibration file whose projector entry is the camera (or a focal guess).
+struct Ran {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Ran run(const std::string& args) {
+  Ran r;
+  FILE* pipe = popen((std::string(LIKENESS_BINARY) + " calib camera-pose " + args + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(CameraPoseCli, WritesTheCameraModelOrRefusesWithTheReason) {
+  const SimRig& rig = nominal_rig();
+  const fs::path dir = fs::temp_directory_path() / ("likeness_camera_pose_cli_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string d = dir.string() + "/";
+  ASSERT_TRUE(cv::imwrite(d + "frame.png", cv::Mat(600, 800, CV_8UC3, cv::Scalar(40, 40, 40))));
+  ASSERT_TRUE(cv::imwrite(d + "small.png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(40, 40, 40))));
+  const auto clicks = noisy(true_clicks(), 1.0, 1);
+  save_landmarks(clicks, dir / "clicks.txt");
+  save_landmarks(std::vector<Landmark>(clicks.begin(), clicks.begin() + 5), dir / "five.txt");
+  save_calibration(test::calibration_of(rig.camera, rig.glass, GlassModel::Exact), dir / "intrinsics.json");
+
+  const Ran ok = run("--image " + d + "frame.png --points " + d + "clicks.txt --intrinsics " + d +
+                     "intrinsics.json -o " + d + "camera.json");
+  std::printf("%s", ok.output.c_str());
+  ASSERT_EQ(ok.status, 0) << ok.output;
+  EXPECT_NE(ok.output.find("accepted; wrote"), std::string::npos);
+  const Calibration file = load_calibration(dir / "camera.json");
+  EXPECT_LE(pose_error(file.projector).vertex_mean_px, 0.75);
+  EXPECT_LT(through_the_paths(file).capture_misreg_px, 0.35);
+
+  const Ran guessed = run("--image " + d + "frame.png --points " + d + "clicks.txt --focal-guess 1800 -o " + d +
+                          "camera_guessed.json");
+  ASSERT_EQ(guessed.status, 0) << guessed.output;
+  EXPECT_LE(pose_error(load_calibration(dir / "camera_guessed.json").projector).vertex_mean_px, 0.75);
+
+  // Refusals: nothing written, the cause named.
+  const auto refused = [&](const std::string& args, const std::string& why) {
+    const Ran r = run(args + " -o " + d + "never.json");
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "never.json"));
+  };
+  refused("--image " + d + "small.png --points " + d + "clicks.txt --intrinsics " + d + "intrinsics.json",
+          "the camera frame is 640x480 but the camera intrinsics are for 800x600");
+  refused("--image " + d + "frame.png --points " + d + "five.txt --intrinsics " + d + "intrinsics.json",
+          "five.txt: too few landmarks: 5 clicked");
+  refused("--image " + d + "frame.png --points " + d + "clicks.txt", "give --intrinsics FILE or --focal-guess PX");
+  refused("--image " + d + "missing.png --points " + d + "clicks.txt --focal-guess 1800", "cannot read the camera frame");
   fs::remove_all(dir);
 }
 
