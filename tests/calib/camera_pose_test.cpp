@@ -194,6 +194,7 @@ TEST(CameraPose, RefusesBadInputWithTheReason) {
   EXPECT_NE(message([&] { solve(outside); }).find("outside the 800x600 camera frame"), std::string::npos);
   // Sloppy clicks (3 px RMS): above the 1.0 px rule, the worst landmark named.
   const std::string sloppy = message([&] { solve(noisy(clicks, 3.0, 1)); });
+  std::printf("3 px RMS clicks: %s\n", sloppy.c_str());
   EXPECT_NE(sloppy.find("camera pose not accepted: landmark RMS"), std::string::npos) << sloppy;
   EXPECT_NE(sloppy.find("the worst: landmark"), std::string::npos) << sloppy;
 }
