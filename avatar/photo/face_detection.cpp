@@ -25,7 +25,8 @@ std::vector<dlib::rectangle> find_faces(const cv::Mat& grey, int longest_side, d
   std::vector<dlib::rectangle> faces = detector(dlib::cv_image<unsigned char>(reduced));
   // A box's edges (dlib's right and bottom are inclusive) carried back to the photo's pixels.
   const auto up = [&](long edge) { return long(std::lround(double(edge) / scale)); };
-  for (dlib::rectangle& box : faces) box = dlib::rectangle(up(box.left()), up(box.top()), up(box.right() + 1) - 1, up(box.bottom() + 1) - 1);
+  for (dlib::rectangle& box : faces)
+    box = dlib::rectangle(up(box.left()), up(box.top()), up(box.right() + 1) - 1, up(box.bottom() + 1) - 1);
   return faces;
 }
 

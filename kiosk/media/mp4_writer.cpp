@@ -215,7 +215,8 @@ void Mp4Writer::add_audio(std::span<const int16_t> mono) {
   // in the length of one long call (a whole utterance's audio is given at once).
   const size_t frame_size = size_t(m.audio->frame_size);
   size_t start = 0;
-  for (; m.pending.size() - start >= frame_size; start += frame_size) m.send_audio(m.pending.data() + start, int(frame_size));
+  for (; m.pending.size() - start >= frame_size; start += frame_size)
+    m.send_audio(m.pending.data() + start, int(frame_size));
   m.pending.erase(m.pending.begin(), m.pending.begin() + std::ptrdiff_t(start));
 }
 
