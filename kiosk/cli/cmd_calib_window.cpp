@@ -10,6 +10,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "avatar/common/atomic_file.h"
@@ -295,6 +296,7 @@ void add_calib_verify(CLI::App& calib_cmd) {
 void add_calib_manual_window(CLI::App& calib_cmd) {
   struct Options {
     std::string output, mesh, intrinsics, landmarks, save_landmarks, model = "apparent", name = "projector", size;
+    std::string camera_image;
     double fov = 30.0;
     uint32_t monitor = 0;
     bool free_focal = false, free_centre = false, windowed = false;
@@ -316,20 +318,27 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
   cmd->add_option("--landmarks", o->landmarks, "Start from these landmarks (likeness-landmarks 1) instead of the "
                                                "first estimate's projection");
   cmd->add_option("--save-landmarks", o->save_landmarks, "Also write the accepted landmarks (likeness-landmarks 1)");
-  cmd->add_option("--model", o->model, "Glass model: apparent, exact, ignore")->capture_default_str();
+  auto* model_opt = cmd->add_option("--model", o->model, "Glass model: apparent, exact, ignore (with --camera-image: "
+                                                       "exact unless given)")->capture_default_str();
   cmd->add_option("--name", o->name, "Projector model name recorded in the file")->capture_default_str();
   cmd->add_flag("--free-focal", o->free_focal, "Solve the focal length too");
   cmd->add_flag("--free-centre", o->free_centre, "Solve the principal point too");
   cmd->add_flag("--windowed", o->windowed, "A window of the projector's size instead of fullscreen (trying it on a desktop)");
+  cmd->add_option("--camera-image", o->camera_image,
+                  "The camera's model instead (for calib capture / verify --camera-model): drag the landmarks onto "
+                  "the face in this camera frame, in a window of its size; --intrinsics: the camera's")
+      ->check(CLI::ExistingFile);
   cmd->footer(
       "Mouse: drag a cross onto its feature on the face (hold Shift: 1/4 speed). Keys: arrows nudge 1 px\n"
       "(Shift: 0.25 px), n snap to the current solve, Tab / Shift+Tab next / previous landmark, z or Ctrl+Z\n"
       "undo, Enter accept, Esc quit without writing.\n"
       "Example: likeness calib manual-window --monitor 1 -o calibration.json");
-  cmd->callback([o] {
+  cmd->callback([o, model_opt] {
     const calib::Surface surface = load_calib_surface(o->mesh);
     calib::ManualOptions mo;
-    mo.model = calib::parse_glass_model(o->model);
+    // The camera is seen through with the exact refraction by capture and verify (calib/camera_pose.h).
+    mo.model = !o->camera_image.empty() && model_opt->count() == 0 ? calib::GlassModel::Exact
+                                                                    : calib::parse_glass_model(o->model);
     mo.free_focal = o->free_focal;
     mo.free_centre = o->free_centre;
     std::vector<calib::Landmark> landmarks;
@@ -338,6 +347,16 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
     const window::MonitorInfo monitor = monitor_at(o->monitor);
     int width = monitor.width, height = monitor.height;
     if (!o->size.empty()) parse_wxh(o->size, width, height, "--projector");
+    bool windowed = o->windowed;
+    cv::Mat camera_frame;  // camera mode: the background, and its size is the image's
+    if (!o->camera_image.empty()) {
+      const cv::Mat frame = cv::imread(o->camera_image, cv::IMREAD_COLOR);
+      if (frame.empty()) throw Error("cannot read the camera frame '" + o->camera_image + "'");
+      cv::cvtColor(frame, camera_frame, cv::COLOR_BGR2RGBA);
+      width = frame.cols;
+      height = frame.rows;
+      windowed = true;  // a desktop window: the frame's pixels are not the projector's
+    }
     calib::Intrinsics in;
     calib::GlassFront glass;
     std::optional<calib::Pose> start;
@@ -359,15 +378,22 @@ void add_calib_manual_window(CLI::App& calib_cmd) {
     } else {
       in = ui::intrinsics_from_fov(width, height, o->fov);
     }
-    if (!o->windowed && (width != monitor.width || height != monitor.height))
+    if (!camera_frame.empty() && (in.width != camera_frame.cols || in.height != camera_frame.rows))
+      throw Error("the camera frame '" + o->camera_image + "' is " + std::to_string(camera_frame.cols) + "x" +
+                  std::to_string(camera_frame.rows) + " but the intrinsics '" + o->intrinsics + "' are for " +
+                  std::to_string(in.width) + "x" + std::to_string(in.height));
+    if (!windowed && (width != monitor.width || height != monitor.height))
       throw Error("the projector output " + std::to_string(width) + "x" + std::to_string(height) + " is not monitor " +
                   std::to_string(o->monitor) + "'s mode (" + std::to_string(monitor.width) + "x" +
                   std::to_string(monitor.height) + "): fullscreen pixels would not be projector pixels (use --windowed "
                   "to try it in a window)");
     ui::LandmarkEditor editor(surface, in, glass, mo, start ? *start : ui::initial_projector_pose(surface, in), o->output,
                               o->name, landmarks);
+    if (!camera_frame.empty()) editor.set_background(camera_frame);
 
-    ui::CanvasWindow window(projector_window(o->monitor, width, height, o->windowed, "likeness calib manual-window"));
+    ui::CanvasWindow window(projector_window(o->monitor, width, height, windowed,
+                                             camera_frame.empty() ? "likeness calib manual-window"
+                                                                  : "likeness calib manual-window (camera frame)"));
     bool dirty = true, announced = false, accepted = false, quit = false;
     while (!quit) {
       for (const ui::UiEvent& e : window.wait_events(dirty ? 0.0 : 0.5)) {

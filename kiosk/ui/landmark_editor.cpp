@@ -243,7 +243,8 @@ const cv::Mat& LandmarkEditor::wireframe(const calib::Device& device) const {
                     wire_device_.intrinsics.cx == device.intrinsics.cx && wire_device_.intrinsics.cy == device.intrinsics.cy;
   if (same) return wire_;
   // Redrawn only when the estimate changes (an edit's re-solve); a drag only moves a cross.
-  wire_ = cv::Mat(intrinsics_.height, intrinsics_.width, CV_8UC4, cv::Scalar(0, 0, 0, 255));
+  wire_ = background_.empty() ? cv::Mat(intrinsics_.height, intrinsics_.width, CV_8UC4, cv::Scalar(0, 0, 0, 255))
+                              : background_.clone();
   std::vector<cv::Point2f> px(surface_.vertex_count());
   std::vector<char> ok(surface_.vertex_count());
   for (size_t v = 0; v < surface_.vertex_count(); ++v) {
@@ -259,6 +260,15 @@ const cv::Mat& LandmarkEditor::wireframe(const calib::Device& device) const {
     }
   wire_device_ = device;
   return wire_;
+}
+
+void LandmarkEditor::set_background(const cv::Mat& rgba) {
+  if (rgba.type() != CV_8UC4 || rgba.cols != intrinsics_.width || rgba.rows != intrinsics_.height)
+    throw Error("the background is " + std::to_string(rgba.cols) + "x" + std::to_string(rgba.rows) +
+                " (it must be the " + std::to_string(intrinsics_.width) + "x" + std::to_string(intrinsics_.height) +
+                " RGBA image the landmarks are placed on)");
+  background_ = rgba.clone();
+  wire_.release();  // the cached wireframe was drawn on the old background
 }
 
 cv::Mat LandmarkEditor::draw() const {

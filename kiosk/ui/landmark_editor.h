@@ -68,6 +68,11 @@ class LandmarkEditor {
   // crosses with their residuals, the RMS and the state in a corner.
   cv::Mat draw() const;
 
+  // The camera mode (`calib manual-window --camera-image`, for `calib camera-pose`'s clicks): the
+  // camera frame (CV_8UC4 RGBA, the intrinsics' size) drawn under the wireframe instead of black;
+  // the landmarks and the estimate are then the camera's. Throws likeness::Error for another size.
+  void set_background(const cv::Mat& rgba);
+
  private:
   void finish_drag();
   // The wireframe as `device` projects it, cached until the estimate changes.
@@ -89,6 +94,7 @@ class LandmarkEditor {
   calib::Vec2 drag_position_ = calib::Vec2::Zero();
   calib::Vec2 last_pointer_ = calib::Vec2::Zero();
   std::string message_;
+  cv::Mat background_;  // empty: black (the projector's own output)
   mutable cv::Mat wire_;
   mutable calib::Device wire_device_;
 };

@@ -17,9 +17,10 @@ target_compile_definitions(calib_sim_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_sim_tests LABELS cpu)
 
 # calib camera-pose: the simulated camera recovered from noisy clicks, its file through the
-# capture and verify paths, refusals, and the command on files (CPU, about 3 s debug).
+# capture and verify paths, refusals, the command on files, the manual window's editor on a camera
+# frame (CPU, about 6 s debug).
 add_executable(calib_camera_pose_tests camera_pose_test.cpp)
-target_link_libraries(calib_camera_pose_tests PRIVATE calib GTest::gtest_main likeness_warnings)
+target_link_libraries(calib_camera_pose_tests PRIVATE calib kiosk_ui GTest::gtest_main likeness_warnings)
 target_compile_definitions(calib_camera_pose_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
 add_dependencies(calib_camera_pose_tests likeness)
 likeness_discover_tests(calib_camera_pose_tests LABELS cpu cli)

@@ -26,6 +26,7 @@
 #include "calib/refraction.h"
 #include "calib/sim_rig.h"
 #include "calib/simulate.h"
+#include "kiosk/ui/landmark_editor.h"
 #include "tests/calib/sim_fixture.h"
 
 namespace likeness::calib {
@@ -289,6 +290,38 @@ TEST(CameraPose, FileDrivesCaptureAndVerifyLikeTheSimulatorsCamera) {
   fs::remove_all(dir);
 }
 
+
+// The interactive side (calib manual-window --camera-image): the editor in camera mode draws the
+// frame under the wireframe, and what it accepts is a camera model as good as camera-pose's.
+TEST(CameraPoseWindow, EditorOnTheCameraFrameAcceptsACameraModel) {
+  const SimRig& rig = nominal_rig();
+  const Intrinsics& in = rig.camera.intrinsics;
+  const fs::path out = fs::temp_directory_path() / ("likeness_camera_editor_" + std::to_string(::getpid()) + ".json");
+  ManualOptions mo;
+  mo.model = GlassModel::Exact;
+  ui::LandmarkEditor editor(prototype_surface(), in, rig.glass, mo, ui::initial_projector_pose(prototype_surface(), in),
+                            out, "camera", noisy(true_clicks(), 1.0, 1));
+  const cv::Mat frame(in.height, in.width, CV_8UC4, cv::Scalar(30, 60, 90, 255));
+  EXPECT_THROW(editor.set_background(cv::Mat(480, 640, CV_8UC4)), Error);
+  const cv::Mat black = editor.draw();
+  editor.set_background(frame);
+  const cv::Mat shown = editor.draw();
+  // A pixel at the right edge, far from the face and the text: the frame, where it was black.
+  EXPECT_EQ(shown.at<cv::Vec4b>(300, 795), cv::Vec4b(30, 60, 90, 255));
+  EXPECT_EQ(black.at<cv::Vec4b>(300, 795), cv::Vec4b(0, 0, 0, 255));
+  int drawn_over = 0;  // the wireframe and crosses still drawn on top
+  for (int y = 0; y < shown.rows; ++y)
+    for (int x = 0; x < shown.cols; ++x)
+      if (shown.at<cv::Vec4b>(y, x) != cv::Vec4b(30, 60, 90, 255)) ++drawn_over;
+  EXPECT_GT(drawn_over, 5000);
+  ASSERT_TRUE(editor.accept()) << editor.message();
+  const Calibration file = load_calibration(out);
+  const PoseError e = pose_error(file.projector);
+  std::printf("editor on the camera frame, accepted: vertex reprojection mean %.3f px, capture misregistration %.4f px\n",
+              e.vertex_mean_px, through_the_paths(file).capture_misreg_px);
+  EXPECT_LE(e.vertex_mean_px, 0.75);
+  fs::remove(out);
+}
 
 // The command itself, on files like an installer's: one camera frame, the clicks, the camera's
 // intrinsics as a calibration file whose projector entry is the camera (or a focal guess).
