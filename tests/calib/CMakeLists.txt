@@ -24,6 +24,13 @@ target_link_libraries(calib_camera_pose_tests PRIVATE calib kiosk_ui GTest::gtes
 target_compile_definitions(calib_camera_pose_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
 add_dependencies(calib_camera_pose_tests likeness)
 likeness_discover_tests(calib_camera_pose_tests LABELS cpu cli)
+# calib manual-window --camera-image on the X display (xdotool): Enter accepts the loaded clicks.
+add_executable(calib_camera_window_tests camera_pose_window_test.cpp)
+target_compile_definitions(calib_camera_window_tests PRIVATE ${LIKENESS_TEST_DEFINES} LIKENESS_BINARY="$<TARGET_FILE:likeness>")
+target_link_libraries(calib_camera_window_tests PRIVATE calib GTest::gtest_main likeness_warnings)
+add_dependencies(calib_camera_window_tests likeness)
+likeness_discover_tests(calib_camera_window_tests LABELS cli window RESOURCE_LOCK x_display
+                        ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
 
 add_executable(calib_warp_tests warp_pass_test.cpp)
 target_link_libraries(calib_warp_tests PRIVATE calib likeness_test_support GTest::gtest_main likeness_warnings)
