@@ -229,7 +229,7 @@ TEST(CameraPose, FileDrivesCaptureAndVerifyLikeTheSimulatorsCamera) {
 
 // The interactive side (calib manual-window --camera-image): the editor in camera mode draws the
 // frame under the wireframe, and what it accepts is a camera model as good as camera-pose's.
-TEST(CameraPoseWindow, EditorOnTheCameraFrameAcceptsACameraModel) {
+TEST(CameraPoseEditor, EditorOnTheCameraFrameAcceptsACameraModel) {
   const SimRig& rig = nominal_rig();
   const Intrinsics& in = rig.camera.intrinsics;
   const fs::path out = fs::temp_directory_path() / ("likeness_camera_editor_" + std::to_string(::getpid()) + ".json");
