@@ -19,6 +19,7 @@ add_library(engine
   eyeball_pass.cpp
   mouth_pass.cpp
   composite_pass.cpp
+  fxaa_pass.cpp
   avatar_renderer.cpp)
 # the projector warp pass (calib's warp map -> projector image)
 target_sources(engine PRIVATE warp_pass.cpp)

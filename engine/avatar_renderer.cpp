@@ -59,6 +59,56 @@ std::vector<float> rest_surface_lookup(const MotionModelData& model, const FaceM
   return out;
 }
 
+// Eyeballs and teeth are off the face mesh, so the face pass's per-vertex lookup has nothing to
+// say about them. They are drawn through one affine map from model x, y to the rest surface's uv,
+// least-squares fitted to the rest face vertices within `reach` of `centre` (grown until at least
+// six vertices span an area): the map those surrounding vertices define, so what shows through an
+// opening meets its rim where the face itself is drawn. An affine map, not the per-triangle
+// barycentric one, because the points to map lie inside the openings, where no triangle is; and
+// it is linear, so it is one matrix the existing passes take as their clip-from-model.
+std::array<double, 6> fit_uv_map(const MotionModelData& model, const FaceMeshData& mesh, glm::vec2 centre,
+                                 double reach) {
+  const size_t n = model.vertex_count;
+  for (int attempt = 0; attempt < 40; ++attempt, reach *= 1.5) {
+    double ata[3][3] = {}, atu[3] = {}, atv[3] = {};
+    size_t used = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double x = model.base_xyz[3 * k], y = model.base_xyz[3 * k + 1];
+      if (std::hypot(x - centre.x, y - centre.y) > reach) continue;
+      const double row[3] = {x - centre.x, y - centre.y, 1.0};  // centred: a well-conditioned system
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) ata[r][c] += row[r] * row[c];
+        atu[r] += row[r] * mesh.uvs[2 * k];
+        atv[r] += row[r] * mesh.uvs[2 * k + 1];
+      }
+      ++used;
+    }
+    if (used < 6) continue;
+    // Cramer's rule on the 3x3 normal equations.
+    const auto det3 = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double d = det3(ata);
+    if (!(std::abs(d) > 1e-18)) continue;
+    const auto solve = [&](const double rhs[3], double out[3]) {
+      for (int c = 0; c < 3; ++c) {
+        double m[3][3];
+        for (int r = 0; r < 3; ++r)
+          for (int j = 0; j < 3; ++j) m[r][j] = j == c ? rhs[r] : ata[r][j];
+        out[c] = det3(m) / d;
+      }
+    };
+    double pu[3], pv[3];
+    solve(atu, pu);
+    solve(atv, pv);
+    // Back from centred coordinates: u = pu0 (x - cx) + pu1 (y - cy) + pu2.
+    return {pu[0], pu[1], pu[2] - pu[0] * centre.x - pu[1] * centre.y,
+            pv[0], pv[1], pv[2] - pv[0] * centre.x - pv[1] * centre.y};
+  }
+  throw std::invalid_argument("the face mesh's rest vertices do not span an area to map the eyes and mouth into face space");
+}
+
 }  // namespace
 
 AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const RenderSettings& settings)
@@ -73,7 +123,9 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
       mouth_(context, uploader_, desc.mouth, *desc.model, motion_.deformed_positions(), samples_, kColorFormat,
              kDepthFormat),
       composite_(context, uploader_, desc.background.width, desc.background.height, desc.background.rgba,
-                 kColorFormat) {
+                 kColorFormat),
+      post_aa_(desc.post_aa) {
+  if (post_aa_ == PostAntiAliasing::Fxaa) fxaa_.emplace(context, kColorFormat);
   validate_face_mesh(desc.mesh, *desc.model);
   validate_texture(desc.face_texture, context.limits().maxImageDimension2D, "face texture");
   (void)frame_camera(framing_, {1, 1});  // validates the framing before anything else is built
@@ -97,7 +149,14 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
   sampler_ = make_linear_sampler(context, "avatar_face_sampler");
   create_face_pipeline();
   rest_lookup_ = rest_surface_lookup(*desc.model, desc.mesh);
+  for (size_t e = 0; e < eyes_.eye_count(); ++e)
+    eye_uv_maps_.push_back(fit_uv_map(*desc.model, desc.mesh, glm::vec2(eyes_.centre(e)), 2.0 * eyes_.radius(e)));
+  if (!mouth_.empty()) {
+    const glm::vec2 lo(mouth_.lo()), hi(mouth_.hi());
+    mouth_uv_map_ = fit_uv_map(*desc.model, desc.mesh, 0.5f * (lo + hi), 0.75 * double(glm::length(hi - lo)));
+  }
   create_targets(settings.width, settings.height);
+  resize_post(settings.width, settings.height, nullptr);
   composite_.bind_layer(layer_, nullptr);
 }
 
@@ -121,6 +180,8 @@ void AvatarRenderer::create_face_space(uint32_t size) {
                              VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT},
                             "avatar_face_space_depth");
   if (face_space_pipeline_) return;
+  eyes_.create_face_space_pipeline();
+  mouth_.create_face_space_pipeline();
   const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_warp_face_space_vert, "warp_face_space_vert");
   const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_face_frag, "face_frag");
   const std::array<VkVertexInputBindingDescription, 3> bindings{{
@@ -148,7 +209,15 @@ void AvatarRenderer::create_face_space(uint32_t size) {
 
 void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
   if (!face_space_pipeline_) throw std::logic_error("record_face_space before create_face_space");
+  // The mouth reads the deformed positions in its vertex shader: barriers as in record().
+  const VkBuffer deformed = motion_.deformed_positions();
+  if (!mouth_.empty())
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_NONE,
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   motion_.record(cmd, input.mode_weights, input.blend_weights);
+  if (!mouth_.empty())
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkPipelineStageFlags2 depth_stages =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
@@ -183,6 +252,11 @@ void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInp
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+  // Behind the face, as in record(): the shared depth buffer lets them show only through the openings.
+  std::vector<glm::mat4> eyes_clip(eye_uv_maps_.size());
+  for (size_t e = 0; e < eye_uv_maps_.size(); ++e) eyes_clip[e] = face_space_clip(eye_uv_maps_[e]);
+  eyes_.record_face_space(cmd, eyes_clip, input.gaze);
+  mouth_.record_face_space(cmd, face_space_clip(mouth_uv_map_));
   const std::array<VkBuffer, 3> buffers{motion_.deformed_positions(), uvs_.get(), rest_lookup_buffer_.get()};
   record_face_draw(cmd, face_, face_space_pipeline_, gpu::FaceParams{camera_.clip_from_model, input.light}, buffers,
                    indices_, index_count_);
@@ -190,6 +264,16 @@ void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInp
   transition_image(cmd, face_space_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+glm::mat4 AvatarRenderer::face_space_clip(const std::array<double, 6>& m) const {
+  // Clip x, y = 2 uv - 1 (as shaders/warp_face_space.vert); z and w as the face camera's, so the
+  // depth test orders these against the face exactly as in the ordinary frame.
+  glm::mat4 clip = camera_.clip_from_model;  // glm: clip[column][row]
+  for (int c = 0; c < 4; ++c) clip[c][0] = clip[c][1] = 0.0f;
+  clip[0][0] = float(2.0 * m[0]), clip[1][0] = float(2.0 * m[1]), clip[3][0] = float(2.0 * m[2] - 1.0);
+  clip[0][1] = float(2.0 * m[3]), clip[1][1] = float(2.0 * m[4]), clip[3][1] = float(2.0 * m[5] - 1.0);
+  return clip;
 }
 
 void AvatarRenderer::check_size(uint32_t width, uint32_t height) const {
@@ -229,6 +313,10 @@ void AvatarRenderer::create_targets(uint32_t width, uint32_t height) {
   camera_ = frame_camera(framing_, {width, height});
 }
 
+void AvatarRenderer::resize_post(uint32_t width, uint32_t height, FrameRing* frames) {
+  if (fxaa_) fxaa_->resize(width, height, frames);
+}
+
 void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) {
   if (width == output_.desc().width && height == output_.desc().height) return;
   check_size(width, height);  // before anything is retired, so a bad size leaves this usable
@@ -238,6 +326,7 @@ void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) 
   frames.retire(std::move(depth_));
   frames.retire(std::move(background_));
   create_targets(width, height);
+  resize_post(width, height, &frames);
   composite_.bind_layer(layer_, &frames);
 }
 
@@ -283,6 +372,12 @@ void AvatarRenderer::record_face(VkCommandBuffer cmd, const AvatarFrameInput& in
 }
 
 void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
+  const VkRect2D area = record_composited(cmd, input);
+  // Only the face's rectangle has hard edges: the photo around it is smooth already.
+  if (fxaa_) fxaa_->record(cmd, output_, area);
+}
+
+VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
   const VkBuffer deformed = motion_.deformed_positions();
   // The mouth pass reads the deformed positions in its vertex shader (not as vertex input, which
   // MotionPass's own barriers cover): order last frame's reads before this frame's dispatch, and
@@ -348,7 +443,7 @@ void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) 
                    VK_ACCESS_2_TRANSFER_WRITE_BIT, color_out, color_rw);
 
   const VkRect2D area = layer_rect(input.mode_weights, input.blend_weights);
-  if (area.extent.width == 0 || area.extent.height == 0) return;  // avatar off screen: the photo alone
+  if (area.extent.width == 0 || area.extent.height == 0) return area;  // avatar off screen: the photo alone
 
   // Previous contents are discarded (UNDEFINED); the source stages order this frame's writes
   // after the previous frame's reads of the layer.
@@ -396,7 +491,7 @@ void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) 
   mouth_.record(cmd, camera_.clip_from_model);
   record_face(cmd, input);
   vkCmdEndRendering(cmd);
-  if (!msaa) return;
+  if (!msaa) return area;
 
   // The layer over the photo, inside the rectangle only (premultiplied "over" blending).
   transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -405,6 +500,7 @@ void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) 
   begin_color(output_.view(), VK_ATTACHMENT_LOAD_OP_LOAD, area);
   composite_.record_over(cmd);
   vkCmdEndRendering(cmd);
+  return area;
 }
 
 }  // namespace likeness::engine

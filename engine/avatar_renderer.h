@@ -7,6 +7,7 @@
 // inside the rectangle, single-sampled they draw straight onto it. Recorded into one command
 // buffer per frame; inputs are plain arrays, so engine/ stays free of the avatar's file formats.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "engine/eyeball_pass.h"
 #include "engine/face_bounds.h"
 #include "engine/face_renderer.h"
+#include "engine/fxaa_pass.h"
 #include "engine/motion_model_data.h"
 #include "engine/motion_pass.h"
 #include "engine/mouth_pass.h"
@@ -36,6 +38,9 @@ struct AvatarDesc {
   MouthGeometry mouth;                     // may be empty (no interior)
   TextureView background;                  // the photo; empty: the border colour
   PhotoFraming framing;                    // where the photo lies in model space
+  // After the composite, inside the face's rectangle (engine/fxaa_pass.h); None: the output as
+  // rendered (the default, what every golden shows).
+  PostAntiAliasing post_aa = PostAntiAliasing::None;
 };
 
 struct AvatarFrameInput {
@@ -65,8 +70,10 @@ class AvatarRenderer {
 
   // Face space, for the projector's warp pass (engine/warp_pass.h): the animated face drawn over
   // the rest surface's texture coordinates (shaders/warp_face_space.vert says how), into a
-  // size x size target; pixels no face triangle covers (the open mouth, the eye openings) stay
-  // black: the eyeball and mouth-interior passes are not drawn there. Call once before
+  // size x size target. The eyeballs (turned by the gaze) and the mouth interior are drawn there
+  // too, before the face with the same depth test, so they show through the eye and mouth
+  // openings; each through the affine map from model x, y to uv fitted to the rest face vertices
+  // around it (avatar_renderer.cpp says why). Pixels nothing covers stay black. Call once before
   // record_face_space(); throws std::invalid_argument for a size the device cannot make.
   void create_face_space(uint32_t size);
   // Runs the motion pass and draws face space; leaves face_space() in SHADER_READ_ONLY_OPTIMAL,
@@ -77,6 +84,7 @@ class AvatarRenderer {
   const Image& output() const { return output_; }
   VkExtent2D extent() const { return output_.extent(); }
   VkSampleCountFlagBits samples() const { return samples_; }
+  PostAntiAliasing post_aa() const { return post_aa_; }
   const MotionPass& motion() const { return motion_; }
   FrameCamera camera() const { return camera_; }
   // The pixel rectangle the MSAA passes cover for these weights (conservative: every face, eye
@@ -86,8 +94,11 @@ class AvatarRenderer {
  private:
   void check_size(uint32_t width, uint32_t height) const;
   void create_targets(uint32_t width, uint32_t height);
+  void resize_post(uint32_t width, uint32_t height, FrameRing* frames);
   void create_face_pipeline();
   void record_face(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
+  // Everything up to the composite; returns the face's rectangle (zero-sized: off screen).
+  VkRect2D record_composited(VkCommandBuffer cmd, const AvatarFrameInput& input) const;
 
   Context& context_;
   RenderSettings settings_;
@@ -99,6 +110,8 @@ class AvatarRenderer {
   EyeballPass eyes_;
   MouthPass mouth_;
   CompositePass composite_;
+  PostAntiAliasing post_aa_ = PostAntiAliasing::None;
+  std::optional<FxaaPass> fxaa_;  // built only when post_aa_ asks for it
   glm::vec3 extra_lo_{0.0f}, extra_hi_{0.0f};  // eyes and mouth, for layer_rect
   bool has_extra_ = false;
   Buffer uvs_, indices_;
@@ -109,6 +122,11 @@ class AvatarRenderer {
   Image color_msaa_, depth_, layer_, output_;
   Image background_;                    // the framed photo at the output size
   std::vector<float> rest_lookup_;      // per vertex: rest x, y and d(u, v)/d(x, y) (face space)
+  // Face space for what is off the face mesh: per eye, then the mouth, u and v as affine
+  // functions of model x, y (u = m[0] x + m[1] y + m[2], v = m[3] x + m[4] y + m[5]).
+  std::vector<std::array<double, 6>> eye_uv_maps_;
+  std::array<double, 6> mouth_uv_map_{};
+  glm::mat4 face_space_clip(const std::array<double, 6>& uv_map) const;
   Buffer rest_lookup_buffer_;
   UniquePipeline face_space_pipeline_;
   Image face_space_, face_space_depth_;

@@ -9,6 +9,7 @@ list(APPEND LIKENESS_SHADER_SOURCES camera_view.vert camera_view.frag camera_vie
 # The avatar's passes (engine/avatar_renderer.h).
 list(APPEND LIKENESS_SHADER_SOURCES eyeball.vert eyeball.frag mouth.vert mouth.frag composite.vert composite.frag
   layer_over.frag)
+list(APPEND LIKENESS_SHADER_SOURCES fxaa.frag)  # post-process anti-aliasing (engine/fxaa_pass)
 
 set(generated_headers)
 foreach(source IN LISTS LIKENESS_SHADER_SOURCES)

@@ -35,6 +35,7 @@ AvatarScene::AvatarScene(engine::Context& context, const AvatarAssets& assets, c
     z_hi = std::max(z_hi, v.position.z);
   }
   desc.framing = {assets.background_lo, assets.background_hi, z_lo, z_hi, view.fit};
+  desc.post_aa = view.aa;
 
   engine::RenderSettings settings;
   settings.width = view.width;

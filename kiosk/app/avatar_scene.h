@@ -49,6 +49,7 @@ struct AvatarAssets {
 struct AvatarView {
   uint32_t width = 1280, height = 720;
   uint32_t samples = 4;
+  engine::PostAntiAliasing aa = engine::PostAntiAliasing::None;  // after the composite (engine/fxaa_pass.h)
   engine::PhotoFit fit = engine::PhotoFit::Contain;
   glm::vec4 border{0.0f, 0.0f, 0.0f, 1.0f};  // letterbox bars
   float shading = 0.0f;  // 0: unlit (photographs); 1: Lambert preview of the bare prototype

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 struct SayOptions {
   app::UtteranceRequest speech;
-  std::string avatar, model, output, png_dir, track;
+  std::string avatar, model, output, png_dir, track, aa = "none";
   int fps = 30, crf = 20;
   uint32_t width = 0, height = 0, samples = 4, monitor = 0;
   bool window = false, fullscreen = false, mute = false;
@@ -68,6 +68,10 @@ void add_say_command(CLI::App& app) {
   cmd->add_option("--width", o->width, "Output width (default: the photo's shape at --height)")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Output height (default 720)")->check(CLI::Range(16, 8192));
   cmd->add_option("--samples", o->samples, "MSAA samples (1, 2, 4, 8)")->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd->add_option("--aa", o->aa, "Post-process anti-aliasing: none, or fxaa (edges smoothed after rendering; "
+                              "cheap on a CPU rasteriser where MSAA is not, e.g. with --samples 1)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "fxaa"}));
   cmd->add_option("--crf", o->crf, "H.264 quality: 0 lossless .. 51; 18-23 look clean")->capture_default_str()
       ->check(CLI::Range(0, 51));
   cmd->add_option("--model", o->model, "Model folder; default: the committed GRID s1 models");
@@ -93,6 +97,7 @@ void add_say_command(CLI::App& app) {
     view.width = o->width;
     view.height = o->height;
     view.samples = o->samples;
+    view.aa = o->aa == "fxaa" ? engine::PostAntiAliasing::Fxaa : engine::PostAntiAliasing::None;
     const app::AvatarAssets assets = app::assets_from_avatar(avatar);
     if (!o->track.empty()) synth::save_motion_track(track, o->track);
     if (!o->output.empty() || !o->png_dir.empty()) {

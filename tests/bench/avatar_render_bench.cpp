@@ -53,7 +53,8 @@ const app::AvatarAssets& photo_assets() {
 
 // fill: 0 the prototype framed with a margin, 1 the prototype cropped to the face, 2 the photo
 // avatar (contained: its square photo letterboxed to 1080 x 1080 in the middle of the frame).
-void avatar_frames(benchmark::State& state, bool read_back) {
+void avatar_frames(benchmark::State& state, bool read_back,
+                   engine::PostAntiAliasing aa = engine::PostAntiAliasing::None) {
   auto& context = bench_context();
   const auto basis =
       motion::load_basis(std::filesystem::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
@@ -68,6 +69,7 @@ void avatar_frames(benchmark::State& state, bool read_back) {
   view.samples = static_cast<uint32_t>(state.range(0));
   view.fit = fill ? engine::PhotoFit::Cover : engine::PhotoFit::Contain;  // the photo avatar: as `say`
   view.read_back = read_back;
+  view.aa = aa;
   app::AvatarScene scene(context, assets, view);
   // render_track's loop, driven here one frame at a time so the benchmark times each frame.
   synth::MotionTrack track;
@@ -96,6 +98,8 @@ void avatar_frames(benchmark::State& state, bool read_back) {
 
 void BM_AvatarFrame1080p(benchmark::State& state) { avatar_frames(state, false); }
 void BM_AvatarFrame1080pReadback(benchmark::State& state) { avatar_frames(state, true); }
+// With post-process anti-aliasing (engine/fxaa_pass.h) after the composite: `--aa fxaa`.
+void BM_AvatarFrame1080pFxaa(benchmark::State& state) { avatar_frames(state, false, engine::PostAntiAliasing::Fxaa); }
 BENCHMARK(BM_AvatarFrame1080p)
     ->ArgNames({"msaa", "fill"})
     ->Args({1, 0})
@@ -103,9 +107,17 @@ BENCHMARK(BM_AvatarFrame1080p)
     ->Args({1, 1})
     ->Args({4, 1})
     ->Args({1, 2})
+    ->Args({2, 2})  // lavapipe offers 1 and 4 samples only: this runs single-sampled (counter msaa=1)
     ->Args({4, 2})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()  // CPU: all threads (lavapipe rasterises on its own)
+    ->UseRealTime();
+BENCHMARK(BM_AvatarFrame1080pFxaa)
+    ->ArgNames({"msaa", "fill"})
+    ->Args({1, 2})  // the photo avatar as `say --samples 1 --aa fxaa`
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_AvatarFrame1080pReadback)
     ->ArgNames({"msaa", "fill"})
