@@ -61,7 +61,7 @@ glm::mat4 eye_from_gaze(const glm::vec3& centre, float radius, const Gaze& gaze)
 
 EyeballPass::EyeballPass(Context& context, Uploader& uploader, std::span<const EyeballDesc> eyes,
                          VkSampleCountFlagBits samples, VkFormat color_format, VkFormat depth_format)
-    : context_(context) {
+    : context_(context), samples_(samples), color_format_(color_format), depth_format_(depth_format) {
   const uint32_t max_side = context.limits().maxImageDimension2D;
   for (size_t i = 0; i < eyes.size(); ++i) {
     const EyeballDesc& e = eyes[i];
@@ -113,8 +113,12 @@ EyeballPass::EyeballPass(Context& context, Uploader& uploader, std::span<const E
 
   layout_ = make_pipeline_layout(context, eyes_[0].descriptors.layout, VK_SHADER_STAGE_VERTEX_BIT,
                                  sizeof(gpu::EyeballParams), "eyeball_pipeline_layout");
-  const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_eyeball_vert, "eyeball_vert");
-  const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_eyeball_frag, "eyeball_frag");
+  pipeline_ = make_pipeline(samples);
+}
+
+UniquePipeline EyeballPass::make_pipeline(VkSampleCountFlagBits samples) const {
+  const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_eyeball_vert, "eyeball_vert");
+  const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_eyeball_frag, "eyeball_frag");
   const VkVertexInputBindingDescription vertex_binding{0, sizeof(SphereVertex), VK_VERTEX_INPUT_RATE_VERTEX};
   const std::array<VkVertexInputAttributeDescription, 2> attributes{{
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
@@ -127,20 +131,44 @@ EyeballPass::EyeballPass(Context& context, Uploader& uploader, std::span<const E
   desc.bindings = {&vertex_binding, 1};
   desc.attributes = attributes;
   desc.samples = samples;
-  desc.color_format = color_format;
-  desc.depth_format = depth_format;
-  pipeline_ = make_mesh_pipeline(context, desc, "eyeball_pipeline");
+  desc.color_format = color_format_;
+  desc.depth_format = depth_format_;
+  return make_mesh_pipeline(context_, desc, samples == samples_ ? "eyeball_pipeline" : "eyeball_face_space_pipeline");
 }
 
 void EyeballPass::record(VkCommandBuffer cmd, const glm::mat4& clip_from_model, const Gaze& gaze) const {
+  draw(cmd, pipeline_, {&clip_from_model, 1}, gaze);  // one matrix: the same for every eye
+}
+
+void EyeballPass::create_face_space_pipeline() {
+  if (eyes_.empty() || samples_ == VK_SAMPLE_COUNT_1_BIT || face_space_pipeline_) return;
+  face_space_pipeline_ = make_pipeline(VK_SAMPLE_COUNT_1_BIT);
+}
+
+void EyeballPass::record_face_space(VkCommandBuffer cmd, std::span<const glm::mat4> clip_from_model_per_eye,
+                                    const Gaze& gaze) const {
   if (eyes_.empty()) return;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  if (clip_from_model_per_eye.size() != eyes_.size())
+    throw std::logic_error("eyeball face space: " + std::to_string(clip_from_model_per_eye.size()) +
+                           " matrices for " + std::to_string(eyes_.size()) + " eyes");
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT && !face_space_pipeline_)
+    throw std::logic_error("eyeball record_face_space before create_face_space_pipeline");
+  draw(cmd, samples_ == VK_SAMPLE_COUNT_1_BIT ? pipeline_.get() : face_space_pipeline_.get(), clip_from_model_per_eye,
+       gaze);
+}
+
+void EyeballPass::draw(VkCommandBuffer cmd, VkPipeline pipeline, std::span<const glm::mat4> clip_from_model_per_eye,
+                       const Gaze& gaze) const {
+  if (eyes_.empty()) return;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   const VkBuffer buffer = vertices_.get();
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
   vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
-  for (const Eye& eye : eyes_) {
-    const gpu::EyeballParams params{clip_from_model * eye_from_gaze(eye.centre, eye.radius, gaze)};
+  for (size_t i = 0; i < eyes_.size(); ++i) {
+    const Eye& eye = eyes_[i];
+    const gpu::EyeballParams params{clip_from_model_per_eye[clip_from_model_per_eye.size() == 1 ? 0 : i] *
+                                    eye_from_gaze(eye.centre, eye.radius, gaze)};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &eye.descriptors.set, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);
     vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);

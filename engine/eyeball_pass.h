@@ -52,12 +52,26 @@ class EyeballPass {
   // Inside an active rendering with the formats above; viewport and scissor already set.
   void record(VkCommandBuffer cmd, const glm::mat4& clip_from_model, const Gaze& gaze) const;
 
+  // Face space (engine::AvatarRenderer::record_face_space): a single-sampled target, whatever the
+  // sample count above, and one clip-from-model matrix per eye (each eye has its own local map
+  // from model x, y to the rest surface's uv). Call create_face_space_pipeline() once first.
+  void create_face_space_pipeline();
+  void record_face_space(VkCommandBuffer cmd, std::span<const glm::mat4> clip_from_model_per_eye,
+                         const Gaze& gaze) const;
+
   size_t eye_count() const { return eyes_.size(); }
   // Model-space bounds of the spheres (whatever the gaze); empty when there are no eyes.
   glm::vec3 lo() const { return lo_; }
   glm::vec3 hi() const { return hi_; }
+  glm::vec3 centre(size_t eye) const { return eyes_.at(eye).centre; }
+  float radius(size_t eye) const { return eyes_.at(eye).radius; }
 
  private:
+  UniquePipeline make_pipeline(VkSampleCountFlagBits samples) const;
+  // One matrix per eye, or a single one for all of them.
+  void draw(VkCommandBuffer cmd, VkPipeline pipeline, std::span<const glm::mat4> clip_from_model_per_eye,
+            const Gaze& gaze) const;
+
   struct Eye {
     glm::vec3 centre;
     float radius;
@@ -71,7 +85,10 @@ class EyeballPass {
   uint32_t index_count_ = 0;
   UniqueSampler sampler_;
   UniquePipelineLayout layout_;
+  VkSampleCountFlagBits samples_;
+  VkFormat color_format_, depth_format_;
   UniquePipeline pipeline_;
+  UniquePipeline face_space_pipeline_;  // only when samples_ is not 1 (else pipeline_ serves)
 };
 
 }  // namespace likeness::engine

@@ -36,7 +36,8 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 MouthPass::MouthPass(Context& context, Uploader& uploader, const MouthGeometry& geometry,
                      const MotionModelData& model, VkBuffer deformed_positions, VkSampleCountFlagBits samples,
-                     VkFormat color_format, VkFormat depth_format) {
+                     VkFormat color_format, VkFormat depth_format)
+    : context_(context), samples_(samples), color_format_(color_format), depth_format_(depth_format) {
   if (geometry.indices.size() % 3 != 0)
     throw std::invalid_argument("mouth geometry index count " + std::to_string(geometry.indices.size()) +
                                 " is not a multiple of 3");
@@ -86,8 +87,12 @@ MouthPass::MouthPass(Context& context, Uploader& uploader, const MouthGeometry& 
 
   layout_ = make_pipeline_layout(context, descriptors_.layout, VK_SHADER_STAGE_VERTEX_BIT, sizeof(gpu::MouthParams),
                                  "mouth_pipeline_layout");
-  const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_mouth_vert, "mouth_vert");
-  const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_mouth_frag, "mouth_frag");
+  pipeline_ = make_pipeline(samples);
+}
+
+UniquePipeline MouthPass::make_pipeline(VkSampleCountFlagBits samples) const {
+  const UniqueShaderModule vert = make_shader_module(context_, likeness_spirv_mouth_vert, "mouth_vert");
+  const UniqueShaderModule frag = make_shader_module(context_, likeness_spirv_mouth_frag, "mouth_frag");
   const VkVertexInputBindingDescription vertex_binding{0, sizeof(GpuMouthVertex), VK_VERTEX_INPUT_RATE_VERTEX};
   const std::array<VkVertexInputAttributeDescription, 4> attributes{{
       {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuMouthVertex, rest)},
@@ -102,14 +107,30 @@ MouthPass::MouthPass(Context& context, Uploader& uploader, const MouthGeometry& 
   desc.bindings = {&vertex_binding, 1};
   desc.attributes = attributes;
   desc.samples = samples;
-  desc.color_format = color_format;
-  desc.depth_format = depth_format;
-  pipeline_ = make_mesh_pipeline(context, desc, "mouth_pipeline");
+  desc.color_format = color_format_;
+  desc.depth_format = depth_format_;
+  return make_mesh_pipeline(context_, desc, samples == samples_ ? "mouth_pipeline" : "mouth_face_space_pipeline");
 }
 
 void MouthPass::record(VkCommandBuffer cmd, const glm::mat4& clip_from_model) const {
+  draw(cmd, pipeline_, clip_from_model);
+}
+
+void MouthPass::create_face_space_pipeline() {
+  if (empty() || samples_ == VK_SAMPLE_COUNT_1_BIT || face_space_pipeline_) return;
+  face_space_pipeline_ = make_pipeline(VK_SAMPLE_COUNT_1_BIT);
+}
+
+void MouthPass::record_face_space(VkCommandBuffer cmd, const glm::mat4& clip_from_model) const {
   if (empty()) return;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT && !face_space_pipeline_)
+    throw std::logic_error("mouth record_face_space before create_face_space_pipeline");
+  draw(cmd, samples_ == VK_SAMPLE_COUNT_1_BIT ? pipeline_.get() : face_space_pipeline_.get(), clip_from_model);
+}
+
+void MouthPass::draw(VkCommandBuffer cmd, VkPipeline pipeline, const glm::mat4& clip_from_model) const {
+  if (empty()) return;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &descriptors_.set, 0, nullptr);
   const gpu::MouthParams params{clip_from_model};
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(params), &params);

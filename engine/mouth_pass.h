@@ -54,6 +54,11 @@ class MouthPass {
   // Inside an active rendering; the deformed positions must be visible to vertex shaders.
   void record(VkCommandBuffer cmd, const glm::mat4& clip_from_model) const;
 
+  // Face space (engine::AvatarRenderer::record_face_space): into a single-sampled target, whatever
+  // the sample count above. Call create_face_space_pipeline() once first.
+  void create_face_space_pipeline();
+  void record_face_space(VkCommandBuffer cmd, const glm::mat4& clip_from_model) const;
+
   bool empty() const { return index_count_ == 0; }
   // Model-space bounds of the rest positions and the largest |weight| (for screen bounds).
   glm::vec3 lo() const { return lo_; }
@@ -61,6 +66,12 @@ class MouthPass {
   float max_weight() const { return max_weight_; }
 
  private:
+  UniquePipeline make_pipeline(VkSampleCountFlagBits samples) const;
+  void draw(VkCommandBuffer cmd, VkPipeline pipeline, const glm::mat4& clip_from_model) const;
+
+  Context& context_;
+  VkSampleCountFlagBits samples_;
+  VkFormat color_format_, depth_format_;
   Buffer vertices_, indices_;
   uint32_t index_count_ = 0;
   glm::vec3 lo_{0.0f}, hi_{0.0f};
@@ -68,6 +79,7 @@ class MouthPass {
   SingleDescriptorSet descriptors_;
   UniquePipelineLayout layout_;
   UniquePipeline pipeline_;
+  UniquePipeline face_space_pipeline_;  // only when samples_ is not 1 (else pipeline_ serves)
 };
 
 }  // namespace likeness::engine

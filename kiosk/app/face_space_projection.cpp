@@ -20,14 +20,27 @@ FaceSpaceProjection::FaceSpaceProjection(engine::Context& context, const AvatarA
   map_width_ = map.width;
   map_height_ = map.height;
 
-  // Only the face pass draws into face space; the eyes, mouth interior and photo are the
-  // renderer's other passes (its ordinary output, unused here, stays a minimal 16x16).
+  // Face space gets the face, the eyeballs and the mouth interior; the photo is the renderer's
+  // other pass (its ordinary output, unused here, stays a minimal 16x16).
   engine::AvatarDesc desc;
   desc.model = &face_.model;
   desc.mesh = face_.mesh;
   desc.face_texture = {assets.face_texture.width, assets.face_texture.height, assets.face_texture.pixels};
-  desc.framing = {glm::vec2(face_.bounds_lo), glm::vec2(face_.bounds_hi), face_.bounds_lo.z, face_.bounds_hi.z,
-                  engine::PhotoFit::Contain};
+  for (const EyeballAsset& eye : assets.eyes)
+    desc.eyes.push_back({eye.centre, eye.radius, eye.texture.width, eye.texture.height, eye.texture.pixels});
+  desc.mouth = assets.mouth;
+  // The depth range holds the face, the eyeballs and the mouth interior (as AvatarScene's): the
+  // eyeballs lie behind the face's own depth range and would be clipped away.
+  float z_lo = face_.bounds_lo.z, z_hi = face_.bounds_hi.z;
+  for (const EyeballAsset& eye : assets.eyes) {
+    z_lo = std::min(z_lo, eye.centre.z - eye.radius);
+    z_hi = std::max(z_hi, eye.centre.z + eye.radius);
+  }
+  for (const engine::MouthVertex& v : assets.mouth.vertices) {
+    z_lo = std::min(z_lo, v.position.z);
+    z_hi = std::max(z_hi, v.position.z);
+  }
+  desc.framing = {glm::vec2(face_.bounds_lo), glm::vec2(face_.bounds_hi), z_lo, z_hi, engine::PhotoFit::Contain};
   engine::RenderSettings settings;
   settings.width = settings.height = 16;
   settings.samples = 1;
@@ -58,6 +71,7 @@ std::optional<engine::FrameContext> FaceSpaceProjection::submit(const AvatarPose
   input.mode_weights = pose.alphas;
   input.blend_weights = blend_weights_;
   input.light.w = view_.shading;
+  input.gaze = {pose.gaze_yaw_degrees, pose.gaze_pitch_degrees};
   engine::Presenter& out = presenter != nullptr ? *presenter : *presenter_;
   engine::FrameContext& frame = frames_->begin();
   const bool drawn = out.begin_frame(frame);

@@ -1,6 +1,7 @@
 #pragma once
-// The avatar projected onto the engraved glass face: each frame the animated face is drawn in
-// face space (the rest surface's texture coordinates, engine::AvatarRenderer::record_face_space)
+// The avatar projected onto the engraved glass face: each frame the animated face, its eyeballs
+// (turned by the gaze) and its mouth interior are drawn in face space (the rest surface's texture
+// coordinates, engine::AvatarRenderer::record_face_space)
 // and sampled through the calibrated warp map (engine/warp_pass.h) into the projector's image.
 // The map comes from calib/ (calib::bake_warp_map / load_warp_map) as plain floats, so this
 // glue does not depend on the calibration's file formats.

@@ -63,8 +63,9 @@ target_link_libraries(calib_intrinsics_tests PRIVATE calib GTest::gtest_main lik
 target_compile_definitions(calib_intrinsics_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_intrinsics_tests LABELS cpu)
 
-# The animated avatar in face space through the warp map: dots land where the true projector puts them.
-add_executable(calib_projection_tests face_space_projection_test.cpp)
+# The animated avatar in face space through the warp map: dots land where the true projector puts them;
+# the eyeballs follow the gaze and the mouth interior shows through the opened lips there.
+add_executable(calib_projection_tests face_space_projection_test.cpp face_space_eyes_mouth_test.cpp)
 target_link_libraries(calib_projection_tests PRIVATE calib likeness_app likeness_test_support GTest::gtest_main likeness_warnings)
 likeness_discover_tests(calib_projection_tests LABELS vulkan golden ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
 
