@@ -162,6 +162,13 @@ TEST_F(FaceSpaceEyesMouthTest, AnOpenJawShowsTheCavityBetweenTheLipsWhereTheRest
               hollow_black_over_skin);
   EXPECT_EQ(hollow_cavity, 0);
   EXPECT_GT(hollow_black_over_skin, 50);
+  // Behind the face: wherever the face covers face space, the interior changes nothing.
+  int face_changed = 0;
+  for (size_t i = 0; i < size_t(kMouthSize) * kMouthSize; ++i) {
+    const uint8_t *with = at(open, i), *without = at(hollow, i);
+    face_changed += skin(without) && (with[0] != without[0] || with[1] != without[1] || with[2] != without[2]);
+  }
+  EXPECT_EQ(face_changed, 0);
 }
 
 }  // namespace
