@@ -2,7 +2,8 @@
 // Post-process anti-aliasing (shaders/fxaa.frag: luma edges, blended along the edge) applied to
 // the avatar's output after the composite, inside a pixel rectangle only (the face's: the photo
 // around it is smooth already, and a full-frame pass is what a CPU rasteriser can least afford).
-// A cheap alternative to MSAA on lavapipe, where MSAA costs per sample.
+// An alternative to MSAA where MSAA costs per sample; on lavapipe it is not cheaper over the
+// photo avatar's full-height rectangle (docs/performance.md, "Anti-aliasing at 1080p").
 #include <cstdint>
 
 #include "engine/handles.h"

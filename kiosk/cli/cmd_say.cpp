@@ -68,8 +68,9 @@ void add_say_command(CLI::App& app) {
   cmd->add_option("--width", o->width, "Output width (default: the photo's shape at --height)")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Output height (default 720)")->check(CLI::Range(16, 8192));
   cmd->add_option("--samples", o->samples, "MSAA samples (1, 2, 4, 8)")->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8}));
-  cmd->add_option("--aa", o->aa, "Post-process anti-aliasing: none, or fxaa (edges smoothed after rendering; "
-                              "cheap on a CPU rasteriser where MSAA is not, e.g. with --samples 1)")
+  cmd->add_option("--aa", o->aa, "Post-process anti-aliasing: none, or fxaa (edges smoothed after rendering, inside "
+                              "the face's rectangle; with --samples 1 an alternative to MSAA, its cost in "
+                              "docs/performance.md)")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "fxaa"}));
   cmd->add_option("--crf", o->crf, "H.264 quality: 0 lossless .. 51; 18-23 look clean")->capture_default_str()
