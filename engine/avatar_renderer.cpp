@@ -125,7 +125,7 @@ AvatarRenderer::AvatarRenderer(Context& context, const AvatarDesc& desc, const R
       composite_(context, uploader_, desc.background.width, desc.background.height, desc.background.rgba,
                  kColorFormat),
       post_aa_(desc.post_aa) {
-  if (post_aa_ == PostAntiAliasing::Fxaa) fxaa_.emplace(context, kColorFormat);
+  if (post_aa_ != PostAntiAliasing::None) fxaa_.emplace(context, kColorFormat);
   validate_face_mesh(desc.mesh, *desc.model);
   validate_texture(desc.face_texture, context.limits().maxImageDimension2D, "face texture");
   (void)frame_camera(framing_, {1, 1});  // validates the framing before anything else is built
@@ -330,21 +330,39 @@ void AvatarRenderer::resize(uint32_t width, uint32_t height, FrameRing& frames) 
   composite_.bind_layer(layer_, &frames);
 }
 
-VkRect2D AvatarRenderer::layer_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const {
-  // The face's box plus the eyes' and mouth's, grown by the largest distance any vertex can move
-  // for these weights (the mouth's vertices move by at most max_weight times that).
+float AvatarRenderer::motion_reach(std::span<const float> mode_weights, std::span<const float> blend_weights) const {
+  // The largest distance any vertex can move for these weights.
   const uint32_t modes = motion_.mode_count();
   float grow = 0.0f;
   for (size_t k = 0; k < mode_weights.size() && k < modes; ++k)
     grow += std::abs(mode_weights[k]) * bounds_.max_field_length(uint32_t(k));
   for (size_t b = 0; b < blend_weights.size() && b < motion_.blend_shape_count(); ++b)
     grow += std::abs(blend_weights[b]) * bounds_.max_field_length(uint32_t(modes + b));
+  return grow;
+}
+
+VkRect2D AvatarRenderer::layer_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const {
+  // The face's box plus the eyes' and mouth's, grown by the largest distance any vertex can move
+  // for these weights (the mouth's vertices move by at most max_weight times that).
+  const float grow = motion_reach(mode_weights, blend_weights);
   glm::vec3 lo = bounds_.lo() - glm::vec3(grow), hi = bounds_.hi() + glm::vec3(grow);
   if (has_extra_) {
     const float carried = grow * std::max(1.0f, mouth_.max_weight());
     lo = glm::min(lo, extra_lo_ - glm::vec3(carried));
     hi = glm::max(hi, extra_hi_ + glm::vec3(carried));
   }
+  return screen_rect(lo, hi);
+}
+
+VkRect2D AvatarRenderer::features_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const {
+  if (!has_extra_) return {{0, 0}, {0, 0}};
+  // The eyes and the mouth interior, and the lids and lips around them, which move with the
+  // face's fields: grown as layer_rect grows them.
+  const float carried = motion_reach(mode_weights, blend_weights) * std::max(1.0f, mouth_.max_weight());
+  return screen_rect(extra_lo_ - glm::vec3(carried), extra_hi_ + glm::vec3(carried));
+}
+
+VkRect2D AvatarRenderer::screen_rect(const glm::vec3& lo, const glm::vec3& hi) const {
   const VkExtent2D extent = output_.extent();
   const glm::mat4& m = camera_.clip_from_model;
   float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -374,7 +392,9 @@ void AvatarRenderer::record_face(VkCommandBuffer cmd, const AvatarFrameInput& in
 void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
   const VkRect2D area = record_composited(cmd, input);
   // Only the face's rectangle has hard edges: the photo around it is smooth already.
-  if (fxaa_) fxaa_->record(cmd, output_, area);
+  if (post_aa_ == PostAntiAliasing::Fxaa) fxaa_->record(cmd, output_, area);
+  if (post_aa_ == PostAntiAliasing::FxaaFeatures && area.extent.width > 0)
+    fxaa_->record(cmd, output_, features_rect(input.mode_weights, input.blend_weights));
 }
 
 VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFrameInput& input) const {

@@ -93,6 +93,10 @@ class AvatarRenderer {
 
  private:
   void check_size(uint32_t width, uint32_t height) const;
+  float motion_reach(std::span<const float> mode_weights, std::span<const float> blend_weights) const;
+  // The eyes' and mouth's pixel rectangle (FxaaFeatures); zero-sized without eyes and mouth.
+  VkRect2D features_rect(std::span<const float> mode_weights, std::span<const float> blend_weights) const;
+  VkRect2D screen_rect(const glm::vec3& lo, const glm::vec3& hi) const;  // a model box's pixels, clipped
   void create_targets(uint32_t width, uint32_t height);
   void resize_post(uint32_t width, uint32_t height, FrameRing* frames);
   void create_face_pipeline();

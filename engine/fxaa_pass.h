@@ -16,7 +16,10 @@ class Context;
 class FrameRing;
 
 // How the avatar's edges are smoothed after rendering (MSAA is chosen separately, by samples).
-enum class PostAntiAliasing { None, Fxaa };
+// Fxaa: over the face's whole rectangle. FxaaFeatures: over the eyes' and mouth's rectangle only,
+// for the photo avatar, whose mesh covers the whole photo so that its only geometric edges are
+// the eye openings and the mouth (a silhouette against another background stays hard).
+enum class PostAntiAliasing { None, Fxaa, FxaaFeatures };
 
 class FxaaPass {
  public:

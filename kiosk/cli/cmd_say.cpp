@@ -68,11 +68,12 @@ void add_say_command(CLI::App& app) {
   cmd->add_option("--width", o->width, "Output width (default: the photo's shape at --height)")->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Output height (default 720)")->check(CLI::Range(16, 8192));
   cmd->add_option("--samples", o->samples, "MSAA samples (1, 2, 4, 8)")->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8}));
-  cmd->add_option("--aa", o->aa, "Post-process anti-aliasing: none, or fxaa (edges smoothed after rendering, inside "
-                              "the face's rectangle; with --samples 1 an alternative to MSAA, its cost in "
-                              "docs/performance.md)")
+  cmd->add_option("--aa", o->aa, "Post-process anti-aliasing: none; fxaa (edges smoothed after rendering, inside "
+                              "the face's rectangle; with --samples 1 an alternative to MSAA); fxaa-features "
+                              "(the same over the eyes and mouth only: the photo avatar's edges, cheaper); "
+                              "costs in docs/performance.md")
       ->capture_default_str()
-      ->check(CLI::IsMember({"none", "fxaa"}));
+      ->check(CLI::IsMember({"none", "fxaa", "fxaa-features"}));
   cmd->add_option("--crf", o->crf, "H.264 quality: 0 lossless .. 51; 18-23 look clean")->capture_default_str()
       ->check(CLI::Range(0, 51));
   cmd->add_option("--model", o->model, "Model folder; default: the committed GRID s1 models");
@@ -98,7 +99,9 @@ void add_say_command(CLI::App& app) {
     view.width = o->width;
     view.height = o->height;
     view.samples = o->samples;
-    view.aa = o->aa == "fxaa" ? engine::PostAntiAliasing::Fxaa : engine::PostAntiAliasing::None;
+    view.aa = o->aa == "fxaa"            ? engine::PostAntiAliasing::Fxaa
+              : o->aa == "fxaa-features" ? engine::PostAntiAliasing::FxaaFeatures
+                                         : engine::PostAntiAliasing::None;
     const app::AvatarAssets assets = app::assets_from_avatar(avatar);
     if (!o->track.empty()) synth::save_motion_track(track, o->track);
     if (!o->output.empty() || !o->png_dir.empty()) {

@@ -100,6 +100,10 @@ void BM_AvatarFrame1080p(benchmark::State& state) { avatar_frames(state, false);
 void BM_AvatarFrame1080pReadback(benchmark::State& state) { avatar_frames(state, true); }
 // With post-process anti-aliasing (engine/fxaa_pass.h) after the composite: `--aa fxaa`.
 void BM_AvatarFrame1080pFxaa(benchmark::State& state) { avatar_frames(state, false, engine::PostAntiAliasing::Fxaa); }
+// `--aa fxaa-features`: the eyes' and mouth's rectangle only.
+void BM_AvatarFrame1080pFxaaFeatures(benchmark::State& state) {
+  avatar_frames(state, false, engine::PostAntiAliasing::FxaaFeatures);
+}
 BENCHMARK(BM_AvatarFrame1080p)
     ->ArgNames({"msaa", "fill"})
     ->Args({1, 0})
@@ -116,6 +120,12 @@ BENCHMARK(BM_AvatarFrame1080pFxaa)
     ->ArgNames({"msaa", "fill"})
     ->Args({1, 2})  // the photo avatar as `say --samples 1 --aa fxaa`
     ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_AvatarFrame1080pFxaaFeatures)
+    ->ArgNames({"msaa", "fill"})
+    ->Args({1, 2})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

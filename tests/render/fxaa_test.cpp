@@ -169,6 +169,27 @@ TEST_F(FxaaRender, PhotoAvatarGolden) {
   const auto hard = test::compare_images(image, render_photo(engine::PostAntiAliasing::None), {1, 0.0});
   std::printf("fxaa vs none on the photo avatar: %s\n", hard.message.c_str());
   EXPECT_FALSE(hard.passed) << "fxaa changed nothing on the photo avatar";
+
+  // fxaa-features: the same pass over the eyes' and mouth's rectangle only. Every pixel it
+  // changes, the full pass changes the same way (the copy's margin covers every read), and it
+  // changes some but far fewer pixels than the full pass (the photo's texture around is left).
+  const RgbaImage features = render_photo(engine::PostAntiAliasing::FxaaFeatures);
+  const RgbaImage none = render_photo(engine::PostAntiAliasing::None);
+  size_t by_features = 0, by_full = 0, disagree = 0;
+  for (size_t i = 0; i < none.pixels.size(); i += 4) {
+    bool f = false, a = false, d = false;
+    for (size_t k = 0; k < 3; ++k) {
+      f |= std::abs(int(features.pixels[i + k]) - int(none.pixels[i + k])) > 1;
+      a |= std::abs(int(image.pixels[i + k]) - int(none.pixels[i + k])) > 1;
+      d |= std::abs(int(features.pixels[i + k]) - int(image.pixels[i + k])) > 1;
+    }
+    by_features += f, by_full += a, disagree += f && d;
+  }
+  std::printf("pixels changed: fxaa %zu, fxaa-features %zu (of which unlike fxaa: %zu)\n", by_full, by_features,
+              disagree);
+  EXPECT_GT(by_features, 100u);
+  EXPECT_LT(double(by_features), 0.5 * double(by_full));
+  EXPECT_EQ(disagree, 0u);
 }
 
 }  // namespace
