@@ -4,8 +4,8 @@
 // four half-texel diagonal reads gives the edge's direction, and the pixel becomes the average of
 // bilinear reads along that direction, so a staircase step blends with the pixels beside it
 // along the edge. A CPU rasteriser pays for every tap and for loops that diverge (the edge walk
-// of the full algorithm cost more than 4x MSAA on lavapipe), hence straight-line code and at most
-// eight reads. Pixels whose neighbourhood has little luma contrast are written back unchanged
+// of the full algorithm cost more than 4x MSAA on lavapipe), hence straight-line code: five point
+// reads for the contrast test, eight bilinear ones more on an edge. Pixels whose neighbourhood has little luma contrast are written back unchanged
 // (flat regions stay exact). The source is a copy of the output around the face's rectangle;
 // reads are clamped to that copy (`valid`).
 layout(push_constant) uniform Push {
@@ -37,7 +37,7 @@ void main() {
   const vec4 centre = texelFetch(source, p, 0);  // p lies inside the drawn rectangle, so in the copy
   const vec2 c = vec2(p) + 0.5;
   const float m = luma(centre.rgb);
-  // Contrast from the four direct neighbours, point reads (cheaper than filtered ones on a CPU);
+  // Contrast from the pixel and its four direct neighbours (point reads);
   // clamped to the copy, which extends past the drawn rectangle by the pass's margin.
   const ivec2 lo_texel = ivec2(push.valid.xy), hi_texel = ivec2(push.valid.zw);
   const float n = luma(texelFetch(source, clamp(p + ivec2(0, -1), lo_texel, hi_texel), 0).rgb);
