@@ -48,7 +48,8 @@ std::string format_calibration(const Calibration& c) {
   j["projector"] = {{"name", c.projector_name},
                     {"width", in.width}, {"height", in.height},
                     {"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy},
-                    {"distortion", json::array({0.0, 0.0, 0.0, 0.0, 0.0})},
+                    {"distortion", json::array({in.distortion[0], in.distortion[1], in.distortion[2], in.distortion[3],
+                                                in.distortion[4]})},
                     {"rotation", vec(r)}, {"translation", vec(c.projector.pose.translation)}};
   j["glass"] = {{"front_point", vec(c.glass.point)}, {"front_normal", vec(c.glass.normal)},
                 {"index", c.glass.index}, {"model", glass_model_name(c.model)}};
@@ -77,8 +78,9 @@ Calibration parse_calibration(const std::string& text, const std::string& source
   c.projector_name = rd.text(p, "name", "projector.");
   auto& in = c.projector.intrinsics;
   in = read_pinhole(rd, p, 2);
-  const auto dist = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");
-  if (dist.norm() != 0) rd.fail("projector.distortion", "must be zero (distortion is not modelled)");
+  // Version 1 always held this field (all zeros before distortion was modelled), so older files
+  // load unchanged; an older build refuses a file with a non-zero entry rather than misreading it.
+  read_distortion(rd, p, in);
   const auto r = rd.vector(rd.at(p, "rotation", "projector."), 9, "projector.rotation");
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) c.projector.pose.rotation(i, k) = r[3 * i + k];

@@ -1,6 +1,6 @@
 #pragma once
 // The calibration file (JSON, versioned, written atomically): the projector's model (intrinsics,
-// zero distortion, pose in the block frame), the glass, the surface's hash, the output
+// lens distortion k1 k2 p1 p2 k3, pose in the block frame), the glass, the surface's hash, the output
 // resolution, the correspondences (so a solve can be redone) and the solve's figures.
 // Loading checks every field and throws likeness::Error naming the file and the field;
 // check_matches() refuses a calibration made for another surface or resolution.

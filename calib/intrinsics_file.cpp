@@ -20,8 +20,8 @@ std::string format_intrinsics_file(const IntrinsicsFile& f) {
   j["version"] = kIntrinsicsFileVersion;
   j["projector"] = {{"name", f.projector_name}, {"width", in.width}, {"height", in.height}, {"fx", in.fx},
                     {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy},
-                    {"distortion", json::array({f.fit.distortion[0], f.fit.distortion[1], f.fit.distortion[2],
-                                                f.fit.distortion[3], f.fit.distortion[4]})}};
+                    {"distortion", json::array({in.distortion[0], in.distortion[1], in.distortion[2], in.distortion[3],
+                                                in.distortion[4]})}};
   j["uncertainty_px"] = {{"fx", f.fit.fx_std}, {"fy", f.fit.fy_std}, {"cx", f.fit.cx_std}, {"cy", f.fit.cy_std}};
   j["fit"] = {{"method", f.method}, {"rms_px", f.fit.rms_px}, {"poses", f.fit.poses}, {"corners", f.fit.corners},
               {"tilt_spread_deg", f.fit.tilt_spread_deg}, {"dropped_poses", f.fit.dropped}};
@@ -51,8 +51,7 @@ IntrinsicsFile parse_intrinsics_file(const std::string& text, const std::string&
   in = read_pinhole(rd, p, 16);
   if (in.cx < -0.5 || in.cy < -0.5 || in.cx > in.width - 0.5 || in.cy > in.height - 0.5)
     rd.fail("projector.cx/cy", "lies outside the image");
-  const auto d = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");
-  for (int i = 0; i < 5; ++i) f.fit.distortion[size_t(i)] = d[i];
+  read_distortion(rd, p, in);
   const json& u = rd.at(j, "uncertainty_px", "");
   f.fit.fx_std = rd.number(u, "fx", "uncertainty_px.");
   f.fit.fy_std = rd.number(u, "fy", "uncertainty_px.");
@@ -88,18 +87,21 @@ IntrinsicsFile load_intrinsics_file(const std::filesystem::path& path) {
 }
 
 Intrinsics intrinsics_for_solve(const IntrinsicsFile& f, int width, int height, const std::string& source,
-                                double max_distortion_px) {
+                                double max_distortion_share) {
   const auto& in = f.fit.intrinsics;
   if (in.width != width || in.height != height)
     throw Error(source + ": projector intrinsics are for a " + std::to_string(in.width) + "x" +
                 std::to_string(in.height) + " output, not " + std::to_string(width) + "x" + std::to_string(height));
-  const double moved = max_distortion_displacement_px(f.fit);
-  if (moved > max_distortion_px) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.2f px (limit %.2f px)", moved, max_distortion_px);
+  // The fold check ran when the file was loaded; here the plausibility bound.
+  const double moved = in.max_border_displacement_px();
+  const double limit = max_distortion_share * std::hypot(double(width), double(height));
+  if (moved > limit) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.1f px (limit %.1f px, %.0f%% of the image diagonal)", moved, limit,
+                  100 * max_distortion_share);
     throw Error(source + ": the projector's lens distortion moves border pixels by up to " + std::string(buf) +
-                ", and the face pipeline models no distortion: switch off keystone correction and digital zoom, or "
-                "calibrate again without --distortion to fit the best pinhole");
+                ", more than any rectilinear projector lens: switch off keystone correction and digital zoom, and "
+                "calibrate again with the board reaching the image's corners");
   }
   return in;
 }

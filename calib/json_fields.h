@@ -89,4 +89,12 @@ inline Intrinsics read_pinhole(const FieldReader& rd, const nlohmann::json& p, i
   return in;
 }
 
+// The "projector" object's "distortion" [k1 k2 p1 p2 k3] into `in`, refused (naming the field)
+// when it is not finite or its mapping folds over the image (check_distortion).
+inline void read_distortion(const FieldReader& rd, const nlohmann::json& p, Intrinsics& in) {
+  const auto d = rd.vector(rd.at(p, "distortion", "projector."), 5, "projector.distortion");
+  for (int i = 0; i < 5; ++i) in.distortion[size_t(i)] = d[i];
+  if (const std::string why = check_distortion(in); !why.empty()) rd.fail("projector.distortion", "is refused: " + why);
+}
+
 }  // namespace likeness::calib

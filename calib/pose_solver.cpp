@@ -189,9 +189,13 @@ SolveResult solve_projector(const std::vector<Correspondence>& points, const Int
       img.emplace_back(points[i].projector.x(), points[i].projector.y());
     }
     const cv::Matx33d K(intrinsics.fx, 0, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1);
+    // The same Brown-Conrady coefficients in the same order (calib/geometry.h): OpenCV undistorts
+    // the projector pixels before EPnP, so the start agrees with the LM's model below.
+    const cv::Matx<double, 5, 1> dist(intrinsics.distortion[0], intrinsics.distortion[1], intrinsics.distortion[2],
+                                      intrinsics.distortion[3], intrinsics.distortion[4]);
     cv::Mat rvec, tvec;
     std::vector<int> inl;
-    const bool ok = cv::solvePnPRansac(obj, img, K, cv::noArray(), rvec, tvec, false, 500,
+    const bool ok = cv::solvePnPRansac(obj, img, K, dist, rvec, tvec, false, 500,
                                        float(o.ransac_threshold_px), 0.999, inl, cv::SOLVEPNP_EPNP);
     if (!ok || inl.size() < 6)
       throw Error("pose solve: RANSAC found no projector pose that fits the correspondences (" +

@@ -3,7 +3,11 @@
 // pixel <-> surface point correspondences: RANSAC (OpenCV's solvePnPRansac on the apparent or
 // raw surface points) for a start and the outliers, then Levenberg-Marquardt on every inlier
 // under the chosen glass model (apparent surface by default, exact Snell on request).
-// Distortion is fixed at zero: one view of a small face cannot tell it from focal length.
+// The lens distortion is FIXED at the intrinsics' value (from the intrinsics file, zero for a
+// plain pinhole): one view of a small face fills the middle of the image at nearly one depth,
+// where k1's r^3 term is almost a change of focal length and p1/p2 almost a shift of the principal
+// point, so freeing them would trade one for the other against decode noise. The one-time
+// intrinsics (calib/projector_intrinsics.h) measure it on boards that reach the image's corners.
 #include <cstdint>
 #include <string>
 #include <vector>

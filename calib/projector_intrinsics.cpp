@@ -132,7 +132,7 @@ ProjectorIntrinsics calibrate_projector_intrinsics(const std::vector<BoardCorner
   }
   auto& in = result.intrinsics;
   in = {width, height, K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2)};
-  for (int i = 0; i < 5 && i < int(dist.total()); ++i) result.distortion[size_t(i)] = dist.at<double>(i);
+  for (int i = 0; i < 5 && i < int(dist.total()); ++i) in.distortion[size_t(i)] = dist.at<double>(i);
   result.fx_std = std_intr.at<double>(0);
   result.fy_std = std_intr.at<double>(1);
   result.cx_std = std_intr.at<double>(2);
@@ -159,6 +159,8 @@ ProjectorIntrinsics calibrate_projector_intrinsics(const std::vector<BoardCorner
                       fixed(o.min_tilt_spread_deg, 0) + ")");
   if (!(result.rms_px <= o.max_rms_px))
     reasons.push_back("the corners reproject with " + fixed(result.rms_px, 3) + " px RMS (limit " + fixed(o.max_rms_px, 2) + ")");
+  // A free k1, k2 fitted to boards that do not reach the image's corners can bend back inside it.
+  if (const std::string fold = check_distortion(in); !fold.empty()) reasons.push_back(fold);
   if (!reasons.empty()) {
     std::string why = "projector intrinsics refused: ";
     for (size_t i = 0; i < reasons.size(); ++i) why += (i ? "; " : "") + reasons[i];
@@ -166,26 +168,6 @@ ProjectorIntrinsics calibrate_projector_intrinsics(const std::vector<BoardCorner
     throw Error(why);
   }
   return result;
-}
-
-double max_distortion_displacement_px(const ProjectorIntrinsics& p) {
-  const auto& in = p.intrinsics;
-  const auto& d = p.distortion;
-  double worst = 0;
-  const int steps = 64;
-  for (int side = 0; side < 4; ++side)
-    for (int s = 0; s <= steps; ++s) {
-      const double t = double(s) / steps;
-      const double px = side < 2 ? t * (in.width - 1) : (side == 2 ? 0.0 : in.width - 1.0);
-      const double py = side < 2 ? (side == 0 ? 0.0 : in.height - 1.0) : t * (in.height - 1);
-      const double x = (px - in.cx) / in.fx, y = (py - in.cy) / in.fy;
-      const double r2 = x * x + y * y;
-      const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
-      const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
-      const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
-      worst = std::max(worst, std::hypot((xd - x) * in.fx, (yd - y) * in.fy));
-    }
-  return worst;
 }
 
 }  // namespace likeness::calib

@@ -46,7 +46,7 @@ BoardCorners locate_projector_corners(const std::vector<cv::Mat>& frames, const 
                                       const std::string& name = "");
 
 struct IntrinsicsOptions {
-  bool solve_distortion = false;  // k1, k2, p1, p2 free (k3 fixed); the face pipeline models none
+  bool solve_distortion = false;  // k1, k2, p1, p2 free (k3 fixed); otherwise the best pinhole
   int min_poses = 3;              // Zhang: fewer planar poses cannot fix fx, fy, cx, cy
   double min_corner_share = 0.8;  // a pose needs this share of the board's corners in the projector
   // Refuse when fx or fy is this uncertain (relative standard deviation), or cx, cy (share of the
@@ -60,8 +60,7 @@ struct IntrinsicsOptions {
 };
 
 struct ProjectorIntrinsics {
-  Intrinsics intrinsics;
-  std::array<double, 5> distortion{};  // OpenCV order k1 k2 p1 p2 k3; zero unless solved
+  Intrinsics intrinsics;  // its distortion (OpenCV order k1 k2 p1 p2 k3) is zero unless solved
   double rms_px = 0;                   // reprojection RMS over every corner of every pose used
   double fx_std = 0, fy_std = 0, cx_std = 0, cy_std = 0;  // standard deviations, pixels
   double tilt_spread_deg = 0;
@@ -77,6 +76,8 @@ ProjectorIntrinsics calibrate_projector_intrinsics(const std::vector<BoardCorner
                                                    int width, int height, const IntrinsicsOptions& options = {});
 
 // Largest displacement (pixels) the distortion causes anywhere on the image's border.
-double max_distortion_displacement_px(const ProjectorIntrinsics& p);
+inline double max_distortion_displacement_px(const ProjectorIntrinsics& p) {
+  return p.intrinsics.max_border_displacement_px();
+}
 
 }  // namespace likeness::calib

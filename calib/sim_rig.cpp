@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
@@ -50,6 +52,23 @@ SimSettings SimSettings::preset(const std::string& name) {
   throw Error("unknown simulation preset '" + name + "' (nominal, harsh, very-harsh, noise-free)");
 }
 
+std::array<double, 5> parse_distortion(const std::string& text) {
+  if (text == "wide") return {-0.15, 0.05, 0, 0, 0};
+  std::array<double, 5> k{};
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (n >= 5 || item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v))
+      throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'wide'");
+    k[size_t(n++)] = v;
+  }
+  if (n != 4 && n != 5) throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'wide'");
+  return k;
+}
+
 SimRig make_sim_rig(const SimSettings& settings, const Surface& surface) {
   const Vec3 target = face_centre(surface);
   const double height = face_height(surface);
@@ -57,6 +76,9 @@ SimRig make_sim_rig(const SimSettings& settings, const Surface& surface) {
   rig.glass.index = settings.glass_index;
   rig.projector = place(settings.projector_width, settings.projector_height, settings.projector_distance_mm,
                         settings.incidence_deg, 15.0, 0.85, 0.05, target, height);
+  rig.projector.intrinsics.distortion = settings.projector_distortion;
+  if (const std::string why = check_distortion(rig.projector.intrinsics); !why.empty())
+    throw Error("simulated rig: " + why);
   rig.camera = place(settings.camera_width, settings.camera_height, settings.camera_distance_mm,
                      settings.camera_incidence_deg, 200.0, 0.8, 0.0, target, height);
   return rig;

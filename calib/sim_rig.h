@@ -6,6 +6,7 @@
 // each camera pixel sees comes from simulate_geometry (the CPU reference: the mesh rasterised
 // with exactly refracted vertices, every pixel's point projected exactly) or from the engine
 // (calib/sim_rig_engine.h, what the commands use by default).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,12 +34,18 @@ struct SimSettings {
   double projector_distance_mm = 1000.0;  // a long throw: the paraxial model's error grows with the ray fan
   double camera_distance_mm = 600.0;
   double glass_index = 1.52;
+  // The projector lens's distortion (k1 k2 p1 p2 k3, calib/geometry.h); zero: a pinhole.
+  std::array<double, 5> projector_distortion{};
   uint64_t seed = 1;
 
   // nominal (noise 2, blur 0.7), harsh (5, 1.5), very-harsh (8, 2.5), noise-free (0, 0).
   // Throws likeness::Error naming the preset when it is unknown.
   static SimSettings preset(const std::string& name);
 };
+
+// "k1,k2,p1,p2" or "k1,k2,p1,p2,k3" (e.g. "-0.15,0.05,0,0"), or "wide" for the tests' wide-lens
+// example (k1 -0.15, k2 0.05). Throws likeness::Error naming the text when it is neither.
+std::array<double, 5> parse_distortion(const std::string& text);
 
 // The true rig: devices in the block frame, the glass front face.
 struct SimRig {
@@ -47,6 +54,7 @@ struct SimRig {
   GlassFront glass;
 };
 
+// Throws likeness::Error when settings.projector_distortion folds over the image.
 SimRig make_sim_rig(const SimSettings& settings, const Surface& surface);
 
 struct SimCapture {

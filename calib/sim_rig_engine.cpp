@@ -1,5 +1,6 @@
 #include "calib/sim_rig_engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -22,11 +23,44 @@ std::vector<VertexInDevice> project_vertices(const Surface& surface, const Devic
   return out;
 }
 
+// The engine rasterises pinhole devices only (engine/ knows nothing of lenses). A distorted
+// projector is handed over as the pinhole with its focal lengths whose image covers the ideal
+// (undistorted) field of the whole distorted image, 2 px beyond; its pixels are carried through
+// the lens on the CPU afterwards (pinhole pixel -> ideal normalised -> distort -> pixel). The
+// shadow map is as good in that pinhole image as in any other of the same scale.
+Intrinsics pinhole_cover(const Intrinsics& lens) {
+  if (!lens.distorted()) return lens;
+  // The lens is one-to-one (check_distortion), so the field's extremes lie on the image's border.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  const int steps = 256;
+  for (int side = 0; side < 4; ++side)
+    for (int s = 0; s <= steps; ++s) {
+      const double t = double(s) / steps;
+      const double px = side < 2 ? -0.5 + t * lens.width : (side == 2 ? -0.5 : lens.width - 0.5);
+      const double py = side < 2 ? (side == 0 ? -0.5 : lens.height - 0.5) : -0.5 + t * lens.height;
+      const Vec2 ideal = lens.to_normalised(Vec2(px, py));
+      x0 = std::min(x0, ideal.x());
+      x1 = std::max(x1, ideal.x());
+      y0 = std::min(y0, ideal.y());
+      y1 = std::max(y1, ideal.y());
+    }
+  constexpr double kMargin = 2.0;  // pixels
+  Intrinsics pin;
+  pin.fx = lens.fx;
+  pin.fy = lens.fy;
+  pin.cx = kMargin - 0.5 - lens.fx * x0;  // x0 lands kMargin inside the left edge
+  pin.cy = kMargin - 0.5 - lens.fy * y0;
+  pin.width = int(std::ceil(lens.fx * (x1 - x0) + 2 * kMargin));
+  pin.height = int(std::ceil(lens.fy * (y1 - y0) + 2 * kMargin));
+  return pin;
+}
+
 }  // namespace
 
 SimCapture simulate_geometry_engine(engine::Context& context, const SimRig& rig, const Surface& surface) {
   const Device& cam = rig.camera;
-  const Device& proj = rig.projector;
+  const Device& lens = rig.projector;
+  const Device proj{pinhole_cover(lens.intrinsics), lens.pose};  // what the engine rasterises
   const Vec3 cam_centre = cam.pose.centre(), proj_centre = proj.pose.centre();
   const auto in_camera = project_vertices(surface, cam, rig.glass);
   const auto in_projector = project_vertices(surface, proj, rig.glass);
@@ -108,7 +142,15 @@ SimCapture simulate_geometry_engine(engine::Context& context, const SimRig& rig,
       view.distance[i] = (view.point[i] - cam_centre).norm();
       const float* l = &images.lighting[4 * i];
       if (l[3] < 0.5f) continue;
-      cap.true_projector.at<cv::Vec2f>(y, x) = cv::Vec2f(l[0], l[1]);
+      Vec2 p(l[0], l[1]);
+      if (lens.intrinsics.distorted()) {
+        // Lit in the pinhole cover; through the lens it may still fall outside the real image.
+        const Vec2 ideal((p.x() - proj.intrinsics.cx) / proj.intrinsics.fx, (p.y() - proj.intrinsics.cy) / proj.intrinsics.fy);
+        if (!lens.intrinsics.in_field(ideal)) continue;
+        p = lens.intrinsics.to_pixel(ideal);
+        if (!lens.intrinsics.contains(p)) continue;
+      }
+      cap.true_projector.at<cv::Vec2f>(y, x) = cv::Vec2f(float(p.x()), float(p.y()));
       cap.lit.at<uint8_t>(y, x) = 255;
       cap.shade.at<float>(y, x) = l[2];
     }

@@ -240,7 +240,8 @@ const cv::Mat& LandmarkEditor::wireframe(const calib::Device& device) const {
                     wire_device_.pose.rotation == device.pose.rotation &&
                     wire_device_.pose.translation == device.pose.translation &&
                     wire_device_.intrinsics.fx == device.intrinsics.fx && wire_device_.intrinsics.fy == device.intrinsics.fy &&
-                    wire_device_.intrinsics.cx == device.intrinsics.cx && wire_device_.intrinsics.cy == device.intrinsics.cy;
+                    wire_device_.intrinsics.cx == device.intrinsics.cx && wire_device_.intrinsics.cy == device.intrinsics.cy &&
+                    wire_device_.intrinsics.distortion == device.intrinsics.distortion;
   if (same) return wire_;
   // Redrawn only when the estimate changes (an edit's re-solve); a drag only moves a cross.
   wire_ = background_.empty() ? cv::Mat(intrinsics_.height, intrinsics_.width, CV_8UC4, cv::Scalar(0, 0, 0, 255))

@@ -1,6 +1,6 @@
 # calib: geometry, Gray code and decoder, the simulated rig and its thresholds (docs/calibration.md).
 add_executable(calib_unit_tests geometry_test.cpp gray_code_test.cpp calibration_file_test.cpp manual_solve_test.cpp
-  surface_export_test.cpp)
+  surface_export_test.cpp lens_distortion_test.cpp)
 target_link_libraries(calib_unit_tests PRIVATE calib GTest::gtest_main likeness_warnings)
 target_compile_definitions(calib_unit_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_unit_tests LABELS unit cpu)

@@ -237,16 +237,24 @@ TEST(IntrinsicsFile, BadFilesAreRefusedNamingTheField) {
   expect_error(edit([](nlohmann::json& k) { k["projector"]["cx"] = 5000; }), "projector.cx/cy");
   expect_error(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {0, 0, 0}; }), "projector.distortion");
   expect_error(edit([](nlohmann::json& k) { k["board"]["inner_rows"] = 1; }), "field 'board'");
-  // Another resolution, or a distortion the face pipeline cannot model, is refused for the solve.
+  // A lens that folds over the image is refused by the loader, naming the field.
+  expect_error(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {-10.0, 0, 0, 0, 0}; }),
+               "field 'projector.distortion' is refused: the lens distortion folds");
+  // Another resolution, or a distortion beyond any rectilinear lens, is refused for the solve.
   const IntrinsicsFile f = sample_file();
   EXPECT_THROW(intrinsics_for_solve(f, 1280, 800, "x.intrinsics"), Error);
+  // A real lens's distortion is carried to the solve whole.
+  IntrinsicsFile wide = f;
+  wide.fit.intrinsics.distortion = {-0.15, 0.05, 0.0005, -0.0003, 0};
+  const Intrinsics carried = intrinsics_for_solve(parse_intrinsics_file(format_intrinsics_file(wide), "w"), 640, 400, "w");
+  EXPECT_EQ(carried.distortion, wide.fit.intrinsics.distortion);
   IntrinsicsFile bent = f;
-  bent.fit.distortion[0] = 2.0;  // k1 at a 12-degree lens: several pixels at the corners
+  bent.fit.intrinsics.distortion[0] = 4.0;  // k1 at a 12-degree lens: about 58 px at the corners
   try {
     intrinsics_for_solve(bent, 640, 400, "x.intrinsics");
-    ADD_FAILURE() << "a distorting lens was accepted";
+    ADD_FAILURE() << "an implausible lens was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("models no distortion"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than any rectilinear projector lens"), std::string::npos) << e.what();
   }
 }
 
