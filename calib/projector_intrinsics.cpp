@@ -119,8 +119,11 @@ ProjectorIntrinsics calibrate_projector_intrinsics(const std::vector<BoardCorner
     for (const auto& d : result.dropped) why += "; " + d;
     throw Error(why);
   }
-  int flags = cv::CALIB_FIX_K3;
-  if (!o.solve_distortion) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_ZERO_TANGENT_DIST;
+  // Tangential terms stay zero even with the distortion solved: on a narrow projector lens p1, p2
+  // shift the image almost uniformly, like the principal point, and freeing them pushed the
+  // centre's uncertainty past the 3% limit on the simulated bench; k3 is fixed as usual.
+  int flags = cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST;
+  if (!o.solve_distortion) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
   cv::Mat K, dist, std_intr, std_extr, per_view;
   std::vector<cv::Mat> rvecs, tvecs;
   try {

@@ -46,7 +46,7 @@ BoardCorners locate_projector_corners(const std::vector<cv::Mat>& frames, const 
                                       const std::string& name = "");
 
 struct IntrinsicsOptions {
-  bool solve_distortion = false;  // k1, k2, p1, p2 free (k3 fixed); otherwise the best pinhole
+  bool solve_distortion = false;  // k1, k2 free (p1 p2 k3 zero, see the .cpp); otherwise the best pinhole
   int min_poses = 3;              // Zhang: fewer planar poses cannot fix fx, fy, cx, cy
   double min_corner_share = 0.8;  // a pose needs this share of the board's corners in the projector
   // Refuse when fx or fy is this uncertain (relative standard deviation), or cx, cy (share of the

@@ -53,7 +53,7 @@ SimSettings SimSettings::preset(const std::string& name) {
 }
 
 std::array<double, 5> parse_distortion(const std::string& text) {
-  if (text == "wide") return {-0.15, 0.05, 0, 0, 0};
+  if (text == "barrel") return {-0.45, 0.15, 0, 0, 0};
   std::array<double, 5> k{};
   std::stringstream in(text);
   std::string item;
@@ -62,10 +62,10 @@ std::array<double, 5> parse_distortion(const std::string& text) {
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (n >= 5 || item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v))
-      throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'wide'");
+      throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'barrel'");
     k[size_t(n++)] = v;
   }
-  if (n != 4 && n != 5) throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'wide'");
+  if (n != 4 && n != 5) throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'barrel'");
   return k;
 }
 

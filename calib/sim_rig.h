@@ -43,8 +43,9 @@ struct SimSettings {
   static SimSettings preset(const std::string& name);
 };
 
-// "k1,k2,p1,p2" or "k1,k2,p1,p2,k3" (e.g. "-0.15,0.05,0,0"), or "wide" for the tests' wide-lens
-// example (k1 -0.15, k2 0.05). Throws likeness::Error naming the text when it is neither.
+// "k1,k2,p1,p2" or "k1,k2,p1,p2,k3" (e.g. "-0.15,0.05,0,0"), or "barrel" for the tests' lens
+// (k1 -0.45, k2 0.15: 7.3 px at the simulated projector's border). Throws likeness::Error naming
+// the text when it is neither.
 std::array<double, 5> parse_distortion(const std::string& text);
 
 // The true rig: devices in the block frame, the glass front face.

@@ -16,6 +16,12 @@
 // difference over the lit pixels: median 0.0003 px, p99 0.0025 px; interpolating the projector
 // pixel plainly linearly instead costs median 0.012 px, p99 0.067 px (weighting by the true depth:
 // 0.006 / 0.032 px). The decoder's own error is 0.1 px.
+//
+// A projector with lens distortion: the engine knows only pinholes (engine/ stays free of lens
+// models), so it is given the pinhole of the same focal lengths whose image covers the lens's
+// whole field, and each lit pixel's pinhole coordinate is carried through the lens on the CPU
+// (pinhole pixel -> ideal normalised -> distort -> pixel); pixels the lens puts outside its
+// image are unlit.
 
 #include <string>
 

@@ -11,6 +11,13 @@ target_link_libraries(calib_camera_tests PRIVATE calib GTest::gtest_main likenes
 target_compile_definitions(calib_camera_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(calib_camera_tests LABELS cpu)
 
+# A projector with lens distortion: the bench recovers it, the loop meets the nominal thresholds
+# with it known and misses them as a pinhole, the warp lands true (CPU, about 20 s debug).
+add_executable(calib_distortion_tests distorted_rig_test.cpp)
+target_link_libraries(calib_distortion_tests PRIVATE calib GTest::gtest_main likeness_warnings)
+target_compile_definitions(calib_distortion_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(calib_distortion_tests LABELS cpu)
+
 add_executable(calib_sim_tests simulated_rig_test.cpp)
 target_link_libraries(calib_sim_tests PRIVATE calib GTest::gtest_main likeness_warnings)
 target_compile_definitions(calib_sim_tests PRIVATE ${LIKENESS_TEST_DEFINES})

@@ -125,6 +125,31 @@ TEST_F(SimRigEngineTest, EngineGeometryAgreesWithTheCpuReference) {
   EXPECT_EQ(cv::norm(gpu.shade, again.shade, cv::NORM_L1), 0.0);
 }
 
+// A projector with a barrel distortion (k1 -0.45, k2 0.15; border pixels move 7.3 px): the
+// engine rasterises a pinhole covering the lens's field and the lens is applied per pixel on the
+// CPU (calib/sim_rig_engine.cpp), so the same bounds hold; the distortion is really applied: the
+// CPU reference of the pinhole rig is far from it.
+TEST_F(SimRigEngineTest, EngineGeometryAgreesOnADistortedProjector) {
+  const auto& surface = test::prototype_surface();
+  calib::SimSettings s = calib::SimSettings::preset("nominal");
+  s.projector_distortion = calib::parse_distortion("barrel");
+  const calib::SimRig rig = calib::make_sim_rig(s, surface);
+  const calib::SimCapture cpu = calib::simulate_geometry(rig, surface);
+  const calib::SimCapture gpu = calib::simulate_geometry_engine(context(), rig, surface);
+  const Agreement a = compare(cpu, gpu);
+  print("engine vs CPU, distorted projector", a);
+  EXPECT_GT(a.compared, 100000u);
+  EXPECT_LT(a.median_px, kMedianPx);
+  EXPECT_LT(a.p99_px, kP99Px);
+  EXPECT_LT(a.max_same_triangle_px, kSameTriangleMaxPx);
+  EXPECT_LT(a.other_triangle, 0.001);
+  EXPECT_LT(a.lit_disagreement, kLitDisagreement);
+  EXPECT_LT(a.off_edge_disagreement, kOffEdgeDisagreement);
+  const Agreement pinhole = compare(calib::simulate_geometry(calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface), surface), gpu);
+  print("engine (distorted) vs CPU pinhole rig", pinhole);
+  EXPECT_GT(pinhole.median_px, 100 * kMedianPx);
+}
+
 // Negative control: the same comparison with the engine's camera moved by 1 mm sideways must
 // fail every projector-coordinate bound by far (1 mm at 600 mm is a few camera pixels).
 TEST_F(SimRigEngineTest, CameraMovedOneMillimetreDisagrees) {
