@@ -7,6 +7,8 @@ add_library(engine
   frames.cpp
   upload.cpp
   pipeline.cpp
+  rendering_begin.cpp
+  image_transfers.cpp
   camera.cpp
   motion_model_data.cpp
   motion_pass.cpp

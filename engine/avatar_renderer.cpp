@@ -8,7 +8,9 @@
 
 #include "engine/context.h"
 #include "engine/frames.h"
+#include "engine/image_transfers.h"
 #include "engine/mesh_pipeline.h"
+#include "engine/rendering_begin.h"
 #include "engine/vk_check.h"
 #include "shaders/face_frag.spv.h"
 #include "shaders/warp_face_space_vert.spv.h"
@@ -107,6 +109,20 @@ std::array<double, 6> fit_uv_map(const MotionModelData& model, const FaceMeshDat
             pv[0], pv[1], pv[2] - pv[0] * centre.x - pv[1] * centre.y};
   }
   throw std::invalid_argument("the face mesh's rest vertices do not span an area to map the eyes and mouth into face space");
+}
+
+// The motion pass's dispatch for this frame. The mouth pass reads the deformed positions in its
+// vertex shader (not as vertex input, which MotionPass's own barriers cover): when it draws, order
+// last frame's reads before this frame's dispatch, and this dispatch before this frame's reads.
+void record_motion(VkCommandBuffer cmd, const MotionPass& motion, bool mouth_reads, const AvatarFrameInput& input) {
+  const VkBuffer deformed = motion.deformed_positions();
+  if (mouth_reads)
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_NONE,
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  motion.record(cmd, input.mode_weights, input.blend_weights);
+  if (mouth_reads)
+    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 }  // namespace
@@ -209,15 +225,7 @@ void AvatarRenderer::create_face_space(uint32_t size) {
 
 void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
   if (!face_space_pipeline_) throw std::logic_error("record_face_space before create_face_space");
-  // The mouth reads the deformed positions in its vertex shader: barriers as in record().
-  const VkBuffer deformed = motion_.deformed_positions();
-  if (!mouth_.empty())
-    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_NONE,
-                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  motion_.record(cmd, input.mode_weights, input.blend_weights);
-  if (!mouth_.empty())
-    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  record_motion(cmd, motion_, !mouth_.empty(), input);
   const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkPipelineStageFlags2 depth_stages =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
@@ -229,29 +237,10 @@ void AvatarRenderer::record_face_space(VkCommandBuffer cmd, const AvatarFrameInp
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_stages, VK_ACCESS_2_NONE, depth_stages,
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
   const VkExtent2D extent = face_space_.extent();
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = face_space_.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};  // no light where no face is
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = face_space_depth_.view();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &rendering);
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  const VkRenderingAttachmentInfo color =
+      color_attachment(face_space_.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 1.0f}});  // no light where no face is
+  const VkRenderingAttachmentInfo depth = cleared_depth_attachment(face_space_depth_.view());
+  begin_rendering(cmd, extent, {{0, 0}, extent}, {&color, 1}, &depth);
   // Behind the face, as in record(): the shared depth buffer lets them show only through the openings.
   std::vector<glm::mat4> eyes_clip(eye_uv_maps_.size());
   for (size_t e = 0; e < eye_uv_maps_.size(); ++e) eyes_clip[e] = face_space_clip(eye_uv_maps_[e]);
@@ -398,17 +387,7 @@ void AvatarRenderer::record(VkCommandBuffer cmd, const AvatarFrameInput& input) 
 }
 
 VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFrameInput& input) const {
-  const VkBuffer deformed = motion_.deformed_positions();
-  // The mouth pass reads the deformed positions in its vertex shader (not as vertex input, which
-  // MotionPass's own barriers cover): order last frame's reads before this frame's dispatch, and
-  // this dispatch before this frame's reads.
-  if (!mouth_.empty())
-    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_NONE,
-                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  motion_.record(cmd, input.mode_weights, input.blend_weights);
-  if (!mouth_.empty())
-    buffer_barrier(cmd, deformed, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  record_motion(cmd, motion_, !mouth_.empty(), input);
 
   const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 color_out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -418,29 +397,13 @@ VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFram
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   const VkExtent2D extent = output_.extent();
   const VkRect2D whole{{0, 0}, extent};
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const auto begin_color = [&](VkImageView view, VkAttachmentLoadOp load, const VkRect2D& area) {
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = load;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = area;
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    vkCmdBeginRendering(cmd, &rendering);
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &area);
-  };
 
   // The framed photo changes only with the output size: rendered once, then copied each frame
   // (a full-frame textured pass costs more than the rest of the frame on a CPU rasteriser).
   if (!background_ready_) {
     transition_image(cmd, background_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, color_out, VK_ACCESS_2_NONE, color_out, color_write);
-    begin_color(background_.view(), VK_ATTACHMENT_LOAD_OP_DONT_CARE, whole);
+    begin_color_rendering(cmd, background_.view(), extent, whole, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
     composite_.record_background(cmd, camera_.photo_uv_from_ndc, settings_.clear_color);
     vkCmdEndRendering(cmd);
     transition_image(cmd, background_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -453,11 +416,7 @@ VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFram
   transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, color_out | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                    VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  VkImageCopy copy{};
-  copy.srcSubresource = copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  copy.extent = {extent.width, extent.height, 1};
-  vkCmdCopyImage(cmd, background_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 1, &copy);
+  copy_image_rect(cmd, background_, output_, whole);
   transition_image(cmd, output_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_TRANSFER_WRITE_BIT, color_out, color_rw);
@@ -481,32 +440,11 @@ VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFram
   // Eyeballs, mouth interior and face share one depth buffer: what the face covers hides them.
   // MSAA: into the multisampled target (cleared to coverage 0), resolved into the layer.
   // Single-sampled: straight onto the output, over the photo already there.
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = msaa ? color_msaa_.view() : output_.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = msaa ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
-  if (msaa) {
-    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    color.resolveImageView = layer_.view();
-    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  }
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = depth_.view();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = area;
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &rendering);
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
+  const VkRenderingAttachmentInfo color =
+      msaa ? resolving_color_attachment(color_msaa_.view(), layer_.view(), {{0.0f, 0.0f, 0.0f, 0.0f}})
+           : color_attachment(output_.view(), VK_ATTACHMENT_LOAD_OP_LOAD);
+  const VkRenderingAttachmentInfo depth = cleared_depth_attachment(depth_.view());
+  begin_rendering(cmd, extent, area, {&color, 1}, &depth);
   eyes_.record(cmd, camera_.clip_from_model, input.gaze);
   mouth_.record(cmd, camera_.clip_from_model);
   record_face(cmd, input);
@@ -517,7 +455,7 @@ VkRect2D AvatarRenderer::record_composited(VkCommandBuffer cmd, const AvatarFram
   transition_image(cmd, layer_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, color_out, color_write,
                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-  begin_color(output_.view(), VK_ATTACHMENT_LOAD_OP_LOAD, area);
+  begin_color_rendering(cmd, output_.view(), extent, area, VK_ATTACHMENT_LOAD_OP_LOAD);
   composite_.record_over(cmd);
   vkCmdEndRendering(cmd);
   return area;

@@ -10,7 +10,10 @@
 #include "engine/context.h"
 #include "engine/frames.h"
 #include "engine/handles.h"
+#include "engine/image_transfers.h"
+#include "engine/mesh_pipeline.h"
 #include "engine/pipeline.h"
+#include "engine/rendering_begin.h"
 #include "engine/resources.h"
 #include "engine/upload.h"
 #include "engine/vk_check.h"
@@ -47,19 +50,10 @@ UniqueSampler make_nearest_sampler(Context& context) {
   return UniqueSampler(context.device(), sampler);
 }
 
-// engine/mesh_pipeline.h draws into one colour target; the camera view writes three.
+// The camera view's corners as vertex input; engine/mesh_pipeline.h fixes the rest as the CPU
+// path rasterises: one sample at the pixel centre, both windings filled, depth-tested.
 UniquePipeline make_pipeline(Context& context, VkPipelineLayout layout, VkShaderModule vert, VkShaderModule frag,
-                             std::span<const VkFormat> color_formats, const std::string& name) {
-  std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert;
-  stages[0].pName = "main";
-  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag;
-  stages[1].pName = "main";
-
+                             VkFormat color_format, uint32_t color_count, const std::string& name) {
   const VkVertexInputBindingDescription binding{0, sizeof(CameraViewCorner), VK_VERTEX_INPUT_RATE_VERTEX};
   const std::array<VkVertexInputAttributeDescription, 6> attributes{{
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(CameraViewCorner, camera_x))},
@@ -69,58 +63,17 @@ UniquePipeline make_pipeline(Context& context, VkPipelineLayout layout, VkShader
       {4, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(CameraViewCorner, u))},
       {5, 0, VK_FORMAT_R32_SFLOAT, uint32_t(offsetof(CameraViewCorner, projector_w))},
   }};
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = 1;
-  vertex_input.pVertexBindingDescriptions = &binding;
-  vertex_input.vertexAttributeDescriptionCount = uint32_t(attributes.size());
-  vertex_input.pVertexAttributeDescriptions = attributes.data();
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;  // the CPU rasteriser fills both windings too
-  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;  // one sample at the pixel centre, as the CPU path
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  std::array<VkPipelineColorBlendAttachmentState, kCameraTargets> blend_attachments{};
-  for (auto& b : blend_attachments)
-    b.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = uint32_t(color_formats.size());
-  blend.pAttachments = blend_attachments.data();
-  const std::array<VkDynamicState, 2> dynamic_states{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = uint32_t(dynamic_states.size());
-  dynamic.pDynamicStates = dynamic_states.data();
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = uint32_t(color_formats.size());
-  rendering.pColorAttachmentFormats = color_formats.data();
-  rendering.depthAttachmentFormat = kDepth;
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = uint32_t(stages.size());
-  info.pStages = stages.data();
-  info.pVertexInputState = &vertex_input;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
-  info.layout = layout;
-  VkPipeline pipeline;
-  VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  context.set_name(pipeline, VK_OBJECT_TYPE_PIPELINE, name);
-  return UniquePipeline(context.device(), pipeline);
+  MeshPipelineDesc desc;
+  desc.vertex = vert;
+  desc.fragment = frag;
+  desc.layout = layout;
+  desc.bindings = {&binding, 1};
+  desc.attributes = attributes;
+  desc.samples = VK_SAMPLE_COUNT_1_BIT;
+  desc.color_format = color_format;
+  desc.color_count = color_count;
+  desc.depth_format = kDepth;
+  return make_mesh_pipeline(context, desc, name);
 }
 
 Image color_target(Context& context, uint32_t w, uint32_t h, VkFormat format, VkImageUsageFlags extra,
@@ -134,16 +87,6 @@ Image depth_target(Context& context, uint32_t w, uint32_t h, const std::string& 
   return Image(context, {w, h, kDepth, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT,
                          VK_IMAGE_ASPECT_DEPTH_BIT},
                name);
-}
-
-VkRenderingAttachmentInfo clear_attachment(const Image& image, VkImageLayout layout, VkClearValue clear) {
-  VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  a.imageView = image.view();
-  a.imageLayout = layout;
-  a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  a.clearValue = clear;
-  return a;
 }
 
 void to_attachment(VkCommandBuffer cmd, const Image& image, bool is_depth) {
@@ -161,17 +104,7 @@ void to_attachment(VkCommandBuffer cmd, const Image& image, bool is_depth) {
 void draw(VkCommandBuffer cmd, std::span<const VkRenderingAttachmentInfo> colors, const VkRenderingAttachmentInfo& depth,
           VkExtent2D extent, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
           const CameraViewPush& push, VkBuffer vertices, uint32_t vertex_count) {
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = uint32_t(colors.size());
-  rendering.pColorAttachments = colors.data();
-  rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &rendering);
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  begin_rendering(cmd, extent, {{0, 0}, extent}, colors, &depth);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
   vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
@@ -239,14 +172,7 @@ CameraViewImages render_camera_view(Context& context, const CameraViewScene& sce
       {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
   }};
   const SingleDescriptorSet descriptors = make_single_descriptor_set(context, bindings, "camera_view");
-  const VkDescriptorImageInfo image_info{sampler, shadow.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = descriptors.set;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image_info;
-  vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+  write_sampled_image(context, descriptors.set, 0, sampler, shadow.view());
 
   const UniquePipelineLayout layout =
       make_pipeline_layout(context, descriptors.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -255,12 +181,10 @@ CameraViewImages render_camera_view(Context& context, const CameraViewScene& sce
   const UniqueShaderModule shadow_frag =
       make_shader_module(context, likeness_spirv_camera_view_shadow_frag, "camera_view_shadow_frag");
   const UniqueShaderModule camera_frag = make_shader_module(context, likeness_spirv_camera_view_frag, "camera_view_frag");
-  const std::array<VkFormat, 1> shadow_formats{kFloat1};
-  const std::array<VkFormat, kCameraTargets> camera_formats{kFloat4, kFloat4, kFloat4};
   const UniquePipeline shadow_pipeline =
-      make_pipeline(context, layout, vert, shadow_frag, shadow_formats, "camera_view_shadow_pipeline");
+      make_pipeline(context, layout, vert, shadow_frag, kFloat1, 1, "camera_view_shadow_pipeline");
   const UniquePipeline camera_pipeline =
-      make_pipeline(context, layout, vert, camera_frag, camera_formats, "camera_view_camera_pipeline");
+      make_pipeline(context, layout, vert, camera_frag, kFloat4, kCameraTargets, "camera_view_camera_pipeline");
 
   const VkDeviceSize bytes = VkDeviceSize(cw) * ch * 4 * sizeof(float);
   std::array<Buffer, kCameraTargets> readback;
@@ -283,16 +207,13 @@ CameraViewImages render_camera_view(Context& context, const CameraViewScene& sce
   for (const Image& t : targets) to_attachment(cmd, t, false);
   to_attachment(cmd, camera_depth, true);
 
-  VkClearValue no_surface{};
-  no_surface.color = {{-1.0f, 0.0f, 0.0f, 0.0f}};
-  VkClearValue far{};
-  far.depthStencil = {1.0f, 0};
+  const VkClearColorValue no_surface{{-1.0f, 0.0f, 0.0f, 0.0f}};
   const std::array<VkRenderingAttachmentInfo, 1> shadow_colors{
-      clear_attachment(shadow, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, no_surface)};
+      color_attachment(shadow.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, no_surface)};
   push.target_width = float(pw);
   push.target_height = float(ph);
   push.mode = 0;
-  draw(cmd, shadow_colors, clear_attachment(shadow_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far), {pw, ph},
+  draw(cmd, shadow_colors, cleared_depth_attachment(shadow_depth.view()), {pw, ph},
        shadow_pipeline, layout, descriptors.set, push, projector_vertices,
        uint32_t(scene.projector_corners.size()));
   transition_image(cmd, shadow, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -300,39 +221,19 @@ CameraViewImages render_camera_view(Context& context, const CameraViewScene& sce
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 
-  VkClearValue zero{};
-  zero.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
-  VkClearValue no_triangle{};
-  no_triangle.color = {{0.0f, 0.0f, 0.0f, -1.0f}};
+  const VkClearColorValue zero{{0.0f, 0.0f, 0.0f, 0.0f}};
+  const VkClearColorValue no_triangle{{0.0f, 0.0f, 0.0f, -1.0f}};
   const std::array<VkRenderingAttachmentInfo, kCameraTargets> camera_colors{
-      clear_attachment(targets[0], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, zero),
-      clear_attachment(targets[1], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, no_triangle),
-      clear_attachment(targets[2], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, zero)};
+      color_attachment(targets[0].view(), VK_ATTACHMENT_LOAD_OP_CLEAR, zero),
+      color_attachment(targets[1].view(), VK_ATTACHMENT_LOAD_OP_CLEAR, no_triangle),
+      color_attachment(targets[2].view(), VK_ATTACHMENT_LOAD_OP_CLEAR, zero)};
   push.target_width = float(cw);
   push.target_height = float(ch);
   push.mode = 1;
-  draw(cmd, camera_colors, clear_attachment(camera_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far), {cw, ch},
+  draw(cmd, camera_colors, cleared_depth_attachment(camera_depth.view()), {cw, ch},
        camera_pipeline, layout, descriptors.set, push, camera_vertices, uint32_t(scene.camera_corners.size()));
 
-  for (uint32_t i = 0; i < kCameraTargets; ++i) {
-    transition_image(cmd, targets[i], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {cw, ch, 1};
-    vkCmdCopyImageToBuffer(cmd, targets[i], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback[i], 1, &region);
-  }
-  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &to_host;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  for (uint32_t i = 0; i < kCameraTargets; ++i) read_back_attachment(cmd, targets[i], readback[i]);
   frames.submit();
   frames.wait(frame);
 

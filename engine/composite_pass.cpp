@@ -67,20 +67,8 @@ CompositePass::CompositePass(Context& context, Uploader& uploader, uint32_t phot
 void CompositePass::bind_layer(const Image& layer, FrameRing* frames) {
   // A set that a pending frame uses must not be updated: write a fresh one and retire the old.
   SingleDescriptorSet fresh = make_single_descriptor_set(context_, kBindings, "composite");
-  const std::array<VkDescriptorImageInfo, 2> images{{
-      {sampler_, photo_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-      {sampler_, layer.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-  }};
-  std::array<VkWriteDescriptorSet, 2> writes{};
-  for (uint32_t i = 0; i < 2; ++i) {
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = fresh.set;
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[i].pImageInfo = &images[i];
-  }
-  vkUpdateDescriptorSets(context_.device(), 2, writes.data(), 0, nullptr);
+  write_sampled_image(context_, fresh.set, 0, sampler_, photo_.view());
+  write_sampled_image(context_, fresh.set, 1, sampler_, layer.view());
   if (frames) frames->retire(std::move(descriptors_));
   descriptors_ = std::move(fresh);
 }

@@ -88,13 +88,7 @@ EyeballPass::EyeballPass(Context& context, Uploader& uploader, std::span<const E
     Eye eye{e.centre, e.radius,
             uploader.make_texture_rgba8(e.texture_width, e.texture_height, e.texture_rgba, name + "_texture"),
             make_single_descriptor_set(context, {&binding, 1}, name)};
-    VkDescriptorImageInfo image_info{sampler_, eye.texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = eye.descriptors.set;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &image_info;
-    vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+    write_sampled_image(context, eye.descriptors.set, 0, sampler_, eye.texture.view());
     const glm::vec3 lo = e.centre - glm::vec3(e.radius), hi = e.centre + glm::vec3(e.radius);
     lo_ = i == 0 ? lo : glm::min(lo_, lo);
     hi_ = i == 0 ? hi : glm::max(hi_, hi);

@@ -7,6 +7,7 @@
 #include "engine/context.h"
 #include "engine/frames.h"
 #include "engine/mesh_pipeline.h"
+#include "engine/rendering_begin.h"
 #include "engine/vk_check.h"
 #include "shared/face_params.h"
 
@@ -14,6 +15,12 @@ namespace likeness::engine {
 
 static_assert(sizeof(gpu::FaceParams) == 80, "FaceParams layout must match the GLSL block");
 static_assert(offsetof(gpu::FaceParams, light) == 64);
+
+namespace {
+
+VkClearColorValue as_clear_value(const glm::vec4& c) { return {{c.r, c.g, c.b, c.a}}; }
+
+}  // namespace
 
 void validate_face_mesh(const FaceMeshData& mesh, const MotionModelData& model) {
   if (mesh.uvs.size() != size_t(model.vertex_count) * 2)
@@ -135,37 +142,12 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
     }
   }
 
-  const glm::vec4 c = settings_.clear_color;
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = msaa ? color_msaa_.view() : resolved_.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{c.r, c.g, c.b, c.a}};
-  if (msaa) {
-    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    color.resolveImageView = resolved_.view();
-    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  }
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = depth_.view();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = area;
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &rendering);
-
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor = area;
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  const VkClearColorValue clear = as_clear_value(settings_.clear_color);
+  const VkRenderingAttachmentInfo color =
+      msaa ? resolving_color_attachment(color_msaa_.view(), resolved_.view(), clear)
+           : color_attachment(resolved_.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, clear);
+  const VkRenderingAttachmentInfo depth = cleared_depth_attachment(depth_.view());
+  begin_rendering(cmd, extent, area, {&color, 1}, &depth);
   const std::array<VkBuffer, 2> buffers{motion_.deformed_positions(), uvs_.get()};
   record_face_draw(cmd, pass_, pass_.pipeline, gpu::FaceParams{input.clip_from_model, input.light}, buffers, indices_,
                    index_count_);
@@ -173,19 +155,9 @@ void FaceRenderer::record(VkCommandBuffer cmd, const FaceFrameInput& input) cons
 }
 
 void FaceRenderer::clear_output(VkCommandBuffer cmd) const {
-  const glm::vec4 c = settings_.clear_color;
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = resolved_.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{c.r, c.g, c.b, c.a}};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, resolved_.extent()};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  vkCmdBeginRendering(cmd, &rendering);
+  const VkExtent2D extent = resolved_.extent();
+  begin_color_rendering(cmd, resolved_.view(), extent, {{0, 0}, extent}, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                        as_clear_value(settings_.clear_color));
   vkCmdEndRendering(cmd);
 }
 

@@ -5,7 +5,9 @@
 
 #include "engine/context.h"
 #include "engine/frames.h"
+#include "engine/image_transfers.h"
 #include "engine/mesh_pipeline.h"
+#include "engine/rendering_begin.h"
 #include "engine/vk_check.h"
 #include "shaders/composite_vert.spv.h"
 #include "shaders/fxaa_frag.spv.h"
@@ -53,14 +55,7 @@ void FxaaPass::resize(uint32_t width, uint32_t height, FrameRing* frames) {
                    "fxaa_scratch");
   // A set that a pending frame uses must not be updated: a fresh one per scratch image.
   descriptors_ = make_single_descriptor_set(context_, kBindings, "fxaa");
-  const VkDescriptorImageInfo image{sampler_, scratch_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = descriptors_.set;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image;
-  vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+  write_sampled_image(context_, descriptors_.set, 0, sampler_, scratch_.view());
 }
 
 void FxaaPass::record(VkCommandBuffer cmd, const Image& target, const VkRect2D& area) const {
@@ -83,32 +78,14 @@ void FxaaPass::record(VkCommandBuffer cmd, const Image& target, const VkRect2D& 
   transition_image(cmd, scratch_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                    copy_stage, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  VkImageCopy copy{};
-  copy.srcSubresource = copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  copy.srcOffset = copy.dstOffset = {int32_t(x0), int32_t(y0), 0};
-  copy.extent = {x1 - x0, y1 - y0, 1};
-  vkCmdCopyImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, scratch_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                 &copy);
+  copy_image_rect(cmd, target, scratch_, {{int32_t(x0), int32_t(y0)}, {x1 - x0, y1 - y0}});
   transition_image(cmd, scratch_, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, copy_stage, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   transition_image(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, copy_stage, VK_ACCESS_2_NONE, color_out, color_write);
 
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = target.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = area;
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  vkCmdBeginRendering(cmd, &rendering);
-  const VkViewport viewport{0.0f, 0.0f, float(size.width), float(size.height), 0.0f, 1.0f};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
+  begin_color_rendering(cmd, target.view(), size, area, VK_ATTACHMENT_LOAD_OP_LOAD);
   const FxaaPush push{{float(x0), float(y0), float(x1 - 1), float(y1 - 1)},
                       {1.0f / float(size.width), 1.0f / float(size.height)}};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/context.h"
 #include "engine/vk_check.h"
@@ -29,6 +30,7 @@ UniqueSampler make_linear_sampler(Context& context, const std::string& name) {
 }
 
 UniquePipeline make_mesh_pipeline(Context& context, const MeshPipelineDesc& desc, const std::string& name) {
+  if (desc.color_count == 0) throw std::invalid_argument("mesh pipeline " + name + ": no colour target");
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -71,17 +73,19 @@ UniquePipeline make_mesh_pipeline(Context& context, const MeshPipelineDesc& desc
   }
   blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  const std::vector<VkPipelineColorBlendAttachmentState> blend_attachments(desc.color_count, blend_attachment);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &blend_attachment;
+  blend.attachmentCount = desc.color_count;
+  blend.pAttachments = blend_attachments.data();
   const std::array<VkDynamicState, 2> dynamic_states{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = static_cast<uint32_t>(dynamic_states.size());
   dynamic.pDynamicStates = dynamic_states.data();
 
+  const std::vector<VkFormat> color_formats(desc.color_count, desc.color_format);
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &desc.color_format;
+  rendering.colorAttachmentCount = desc.color_count;
+  rendering.pColorAttachmentFormats = color_formats.data();
   rendering.depthAttachmentFormat = desc.depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
@@ -108,14 +112,7 @@ FacePass make_face_pass(Context& context, VkSampler sampler, VkImageView albedo,
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   pass.descriptors = make_single_descriptor_set(context, {&binding, 1}, name);
-  const VkDescriptorImageInfo image_info{sampler, albedo, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = pass.descriptors.set;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image_info;
-  vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+  write_sampled_image(context, pass.descriptors.set, 0, sampler, albedo);
 
   pass.layout = make_pipeline_layout(context, pass.descriptors.layout,
                                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,

@@ -1,7 +1,7 @@
 #pragma once
-// One graphics pipeline for dynamic rendering, described by the few things the avatar's passes
-// (eyeballs, mouth interior, face, composite) differ in; everything else is fixed: triangle
-// lists, no culling (lids and lips fold over), dynamic viewport and scissor, one colour target.
+// One graphics pipeline for dynamic rendering, described by the few things the passes (eyeballs,
+// mouth interior, face, composite, the camera view) differ in; everything else is fixed: triangle
+// lists, no culling (lids and lips fold over), dynamic viewport and scissor, colour written whole.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -23,6 +23,7 @@ struct MeshPipelineDesc {
   std::span<const VkVertexInputAttributeDescription> attributes;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
+  uint32_t color_count = 1;  // colour targets, all color_format, all blended alike (the camera view writes 3)
   VkFormat depth_format = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment, no depth test
   bool depth_write = true;
   bool blend_premultiplied_over = false;  // out = src + (1 - src.a) * dst (else: replace)

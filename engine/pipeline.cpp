@@ -49,6 +49,17 @@ SingleDescriptorSet make_single_descriptor_set(Context& context, std::span<const
   return out;
 }
 
+void write_sampled_image(Context& context, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view) {
+  const VkDescriptorImageInfo image{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image;
+  vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+}
+
 UniquePipelineLayout make_pipeline_layout(Context& context, VkDescriptorSetLayout set_layout,
                                           VkShaderStageFlags push_stages, uint32_t push_size,
                                           const std::string& name) {

@@ -22,6 +22,10 @@ struct SingleDescriptorSet {
 SingleDescriptorSet make_single_descriptor_set(Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
                                                const std::string& name);
 
+// Points `binding` of `set` at `view` (SHADER_READ_ONLY_OPTIMAL) read through `sampler`: the one
+// kind of descriptor the passes write more than once.
+void write_sampled_image(Context& context, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view);
+
 UniquePipelineLayout make_pipeline_layout(Context& context, VkDescriptorSetLayout set_layout,
                                           VkShaderStageFlags push_stages, uint32_t push_size,
                                           const std::string& name);

@@ -45,6 +45,11 @@ add_library(likeness_test_support STATIC support/vulkan_test.cpp support/golden.
 target_include_directories(likeness_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(likeness_test_support PUBLIC engine avatar_common GTest::gtest)
 target_compile_definitions(likeness_test_support PUBLIC ${LIKENESS_TEST_DEFINES})
+# The default photo avatar for the golden tests that render it; apart from likeness_test_support
+# so that the unit tests do not link dlib and the photo pipeline.
+add_library(likeness_default_photo_avatar STATIC support/default_photo_avatar.cpp)
+target_link_libraries(likeness_default_photo_avatar PUBLIC likeness_test_support avatar_photo avatar_capture
+                      PRIVATE likeness_warnings)
 
 add_subdirectory(engine)
 add_subdirectory(avatar)

@@ -11,7 +11,7 @@ likeness_discover_tests(avatar_mesh_tests LABELS unit cpu)
 # Golden images of the avatar built from the bundled photo (dlib points, fit, eyes, mouth) under
 # lavapipe. Loads dlib's 99.7 MB predictor once (about 1 s): not a unit test.
 add_executable(photo_avatar_golden_tests photo_avatar_golden_test.cpp)
-target_link_libraries(photo_avatar_golden_tests PRIVATE likeness_test_support likeness_photo_app avatar_capture
+target_link_libraries(photo_avatar_golden_tests PRIVATE likeness_default_photo_avatar likeness_photo_app
                       GTest::gtest_main likeness_warnings)
 likeness_discover_tests(photo_avatar_golden_tests LABELS vulkan golden ENVIRONMENT "${LIKENESS_VULKAN_TEST_ENV}")
 

@@ -16,14 +16,11 @@
 #include <glm/vec2.hpp>
 #include <gtest/gtest.h>
 
-#include "avatar/capture/shape_model.h"
 #include "avatar/common/image_io.h"
 #include "avatar/mesh/mesh.h"
-#include "avatar/motion/basis_file.h"
-#include "avatar/photo/build_avatar.h"
-#include "avatar/photo/photo_file.h"
 #include "kiosk/app/avatar_scene.h"
 #include "kiosk/app/photo_avatar.h"
+#include "tests/support/default_photo_avatar.h"
 #include "tests/support/golden.h"
 #include "tests/support/vulkan_test.h"
 
@@ -36,22 +33,10 @@ constexpr uint32_t kSize = 320;
 constexpr float kJawOpen = 0.6f;                 // mode 1 (the jaw), as the prototype goldens
 constexpr test::Tolerance kTolerance{6, 0.003};  // as the other avatar goldens: MSAA edges, filtering
 
-photo::Avatar build_default_avatar() {
-  const photo::Photo photo =
-      photo::load_photo(fs::path(LIKENESS_SOURCE_DIR) / "avatar/photo/default/astronaut.png");
-  photo::BuildReport report;
-  const auto model = capture::ShapeModel::load();
-  const photo::FeaturePoints points = photo::detect_feature_points(photo, *model, "astronaut.png", report);
-  const mesh::Mesh prototype = mesh::load_mesh(mesh::prototype_mesh_path());
-  const motion::Basis basis =
-      motion::load_basis(fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
-  return photo::build_avatar(photo, points, prototype, basis, photo::BuildSettings{}, report);
-}
-
-class PhotoAvatarGolden : public test::VulkanTest {
+class PhotoAvatarGolden : public test::GoldenTest {
  protected:
   static void SetUpTestSuite() {
-    avatar_ = std::make_unique<photo::Avatar>(build_default_avatar());
+    avatar_ = std::make_unique<photo::Avatar>(test::build_default_photo_avatar());
     assets_ = std::make_unique<app::AvatarAssets>(app::assets_from_avatar(*avatar_));
   }
   static void TearDownTestSuite() {
@@ -60,9 +45,8 @@ class PhotoAvatarGolden : public test::VulkanTest {
     avatar_.reset();
   }
   void SetUp() override {
-    VulkanTest::SetUp();
-    ASSERT_TRUE(context().info().is_llvmpipe())
-        << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
+    GoldenTest::SetUp();
+    if (HasFatalFailure()) return;
     if (!scene_) {
       app::AvatarView view;  // as `likeness say`: unlit photo, 4x MSAA, the photo contained
       view.width = view.height = kSize;

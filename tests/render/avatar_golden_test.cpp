@@ -55,7 +55,7 @@ struct Rect {
   bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
 
-class AvatarGolden : public test::VulkanTest {
+class AvatarGolden : public test::GoldenTest {
  protected:
   static void SetUpTestSuite() {
     basis_ = std::make_unique<motion::Basis>(committed_basis());
@@ -68,9 +68,8 @@ class AvatarGolden : public test::VulkanTest {
     basis_.reset();
   }
   void SetUp() override {
-    VulkanTest::SetUp();
-    ASSERT_TRUE(context().info().is_llvmpipe())
-        << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
+    GoldenTest::SetUp();
+    if (HasFatalFailure()) return;
     if (!scene_) {
       app::AvatarView view;
       view.width = kWidth;

@@ -12,15 +12,12 @@
 
 #include <gtest/gtest.h>
 
-#include "avatar/capture/shape_model.h"
 #include "avatar/common/image_io.h"
-#include "avatar/mesh/mesh.h"
 #include "avatar/motion/basis_file.h"
-#include "avatar/photo/build_avatar.h"
-#include "avatar/photo/photo_file.h"
 #include "kiosk/app/avatar_scene.h"
 #include "kiosk/app/photo_avatar.h"
 #include "kiosk/app/prototype_avatar.h"
+#include "tests/support/default_photo_avatar.h"
 #include "tests/support/golden.h"
 #include "tests/support/vulkan_test.h"
 
@@ -44,7 +41,7 @@ RgbaImage solid(uint32_t width, uint32_t height, uint8_t grey) {
 const uint8_t* at(const RgbaImage& image, int x, int y) { return &image.pixels[(size_t(y) * image.width + size_t(x)) * 4]; }
 bool is_grey(const uint8_t* p, uint8_t level) { return p[0] == level && p[1] == level && p[2] == level; }
 
-class FxaaRender : public test::VulkanTest {
+class FxaaRender : public test::GoldenTest {
  protected:
   static void SetUpTestSuite() {
     basis_ = std::make_unique<motion::Basis>(
@@ -55,11 +52,6 @@ class FxaaRender : public test::VulkanTest {
   static void TearDownTestSuite() {
     assets_.reset();
     basis_.reset();
-  }
-  void SetUp() override {
-    VulkanTest::SetUp();
-    ASSERT_TRUE(context().info().is_llvmpipe())
-        << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
   }
   RgbaImage render(engine::PostAntiAliasing aa) {
     app::AvatarView view;
@@ -139,20 +131,9 @@ TEST_F(FxaaRender, FlatRegionsAreUnchanged) {
   EXPECT_EQ(changed, 0u) << "of " << flat << " flat pixels";
 }
 
-photo::Avatar build_default_avatar() {
-  const photo::Photo photo = photo::load_photo(fs::path(LIKENESS_SOURCE_DIR) / "avatar/photo/default/astronaut.png");
-  photo::BuildReport report;
-  const auto model = capture::ShapeModel::load();
-  const photo::FeaturePoints points = photo::detect_feature_points(photo, *model, "astronaut.png", report);
-  const mesh::Mesh prototype = mesh::load_mesh(mesh::prototype_mesh_path());
-  const motion::Basis basis =
-      motion::load_basis(fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
-  return photo::build_avatar(photo, points, prototype, basis, photo::BuildSettings{}, report);
-}
-
 // The photo avatar as `likeness say --samples 1 --aa fxaa` draws it, small and square.
 TEST_F(FxaaRender, PhotoAvatarGolden) {
-  const photo::Avatar avatar = build_default_avatar();
+  const photo::Avatar avatar = test::build_default_photo_avatar();
   const app::AvatarAssets assets = app::assets_from_avatar(avatar);
   const auto render_photo = [&](engine::PostAntiAliasing aa) {
     app::AvatarView view;

@@ -13,13 +13,8 @@
 namespace likeness {
 namespace {
 
-class GoldenFace : public test::VulkanTest {
+class GoldenFace : public test::GoldenTest {
  protected:
-  void SetUp() override {
-    VulkanTest::SetUp();
-    ASSERT_TRUE(context().info().is_llvmpipe())
-        << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
-  }
   RgbaImage render(const std::optional<motion::Basis>& basis, std::vector<float> alphas, uint32_t width = 512,
                    uint32_t height = 512) {
     const mesh::Mesh face = mesh::load_mesh(mesh::prototype_mesh_path());

@@ -25,4 +25,16 @@ class VulkanTest : public ::testing::Test {
   uint64_t errors_before_ = 0;
 };
 
+// For golden-image tests: each test fails at SetUp on any device but lavapipe, because the
+// references record llvmpipe's rasterisation. A fixture that overrides SetUp calls this one and
+// returns when HasFatalFailure().
+class GoldenTest : public VulkanTest {
+ protected:
+  void SetUp() override {
+    VulkanTest::SetUp();
+    ASSERT_TRUE(context().info().is_llvmpipe())
+        << "golden images are only valid on lavapipe (llvmpipe); this device is " << context().info().name;
+  }
+};
+
 }  // namespace likeness::test
