@@ -41,7 +41,7 @@ void parse_size(const std::string& text, int& w, int& h, const char* what) {
 void add_simulate(CLI::App& calib_cmd) {
   struct Options {
     std::string preset = "nominal", json, out, mesh, model = "apparent", projector = "640x400", camera = "800x600";
-    std::string intrinsics, renderer = "engine";
+    std::string intrinsics, renderer = "engine", projector_distortion;
     uint64_t seed = 1;
     double incidence = 10.0;
     bool free_focal = false, free_centre = false;
@@ -67,6 +67,9 @@ void add_simulate(CLI::App& calib_cmd) {
   cmd->add_option("--renderer", o->renderer,
                   "Who renders the camera's view: engine (Vulkan pass) or cpu (the per-pixel reference)")
       ->capture_default_str();
+  cmd->add_option("--projector-distortion", o->projector_distortion,
+                  "The simulated projector's lens distortion k1,k2,p1,p2[,k3], or 'barrel' (-0.45,0.15,0,0); the solve "
+                  "knows it only through --intrinsics");
   cmd->footer("Example: likeness calib simulate --preset nominal --json nominal.json --out sim/");
   cmd->callback([o] {
     calib::SimSettings s = calib::SimSettings::preset(o->preset);
@@ -74,6 +77,7 @@ void add_simulate(CLI::App& calib_cmd) {
     parse_size(o->camera, s.camera_width, s.camera_height, "--camera");
     s.incidence_deg = o->incidence;
     s.seed = o->seed;
+    if (!o->projector_distortion.empty()) s.projector_distortion = calib::parse_distortion(o->projector_distortion);
     calib::SolveOptions solve;
     solve.model = calib::parse_glass_model(o->model);
     solve.free_focal = o->free_focal;

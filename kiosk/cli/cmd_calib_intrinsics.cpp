@@ -82,7 +82,7 @@ void save_pose_folders(const fs::path& root, const calib::SimBoardCaptures& capt
 void add_calib_intrinsics_command(CLI::App& calib_cmd) {
   struct Options {
     std::string simulate, frames, save_frames, output, name = "projector", projector = "640x400", camera = "800x600";
-    std::string board = "8x5";
+    std::string board = "8x5", projector_distortion;
     double square_mm = 20.0;
     int poses = 12;
     uint64_t seed = 1;
@@ -106,7 +106,9 @@ void add_calib_intrinsics_command(CLI::App& calib_cmd) {
   cmd->add_option("--seed", o->seed, "Simulated noise seed")->capture_default_str();
   cmd->add_option("--save-frames", o->save_frames, "With --simulate: write the simulated frames in the --frames layout");
   cmd->add_flag("--distortion", o->distortion,
-                "Also solve k1 k2 p1 p2 (the face pipeline refuses a file whose distortion moves pixels by > 0.25 px)");
+                "Also solve the lens distortion k1 k2 (radial; the face pipeline models it)");
+  cmd->add_option("--projector-distortion", o->projector_distortion,
+                  "With --simulate: the simulated projector's lens distortion k1,k2,p1,p2[,k3], or 'barrel' (-0.45,0.15,0,0)");
   cmd->add_option("--name", o->name, "Projector model, stored in the file")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Projector intrinsics file to write (only when the fit is accepted)")->required();
   cmd->footer("Examples:\n  likeness calib intrinsics --simulate nominal -o projector.intrinsics\n"
@@ -128,6 +130,8 @@ void add_calib_intrinsics_command(CLI::App& calib_cmd) {
       bench.capture.seed = o->seed;
       bench.capture.projector_width = pw;
       bench.capture.projector_height = ph;
+      if (!o->projector_distortion.empty())
+        bench.capture.projector_distortion = calib::parse_distortion(o->projector_distortion);
       true_intrinsics = calib::make_sim_rig(bench.capture, calib::load_surface(mesh::prototype_mesh_path())).projector.intrinsics;
       bench.projector = true_intrinsics;
       bench.placements = calib::spread_board_placements(o->poses);
@@ -165,11 +169,17 @@ void add_calib_intrinsics_command(CLI::App& calib_cmd) {
                 p.intrinsics.fx, p.fx_std, p.intrinsics.fy, p.fy_std, p.intrinsics.cx, p.cx_std, p.intrinsics.cy,
                 p.cy_std, p.rms_px, p.corners, p.poses, p.tilt_spread_deg);
     if (o->distortion)
-      std::printf("distortion k1 %.4g k2 %.4g p1 %.4g p2 %.4g: up to %.3f px on the border\n", p.distortion[0],
-                  p.distortion[1], p.distortion[2], p.distortion[3], calib::max_distortion_displacement_px(p));
-    if (truth != nullptr)
+      std::printf("distortion k1 %.4g k2 %.4g p1 %.4g p2 %.4g: up to %.3f px on the border\n", p.intrinsics.distortion[0],
+                  p.intrinsics.distortion[1], p.intrinsics.distortion[2], p.intrinsics.distortion[3],
+                  calib::max_distortion_displacement_px(p));
+    if (truth != nullptr) {
       std::printf("truth: fx %.2f cx %.2f cy %.2f; errors fx %+.3f%%, cx %+.2f px, cy %+.2f px\n", truth->fx, truth->cx,
                   truth->cy, 100 * (p.intrinsics.fx / truth->fx - 1), p.intrinsics.cx - truth->cx, p.intrinsics.cy - truth->cy);
+      if (truth->distorted())
+        std::printf("truth: distortion k1 %.4g k2 %.4g p1 %.4g p2 %.4g: up to %.3f px on the border\n",
+                    truth->distortion[0], truth->distortion[1], truth->distortion[2], truth->distortion[3],
+                    truth->max_border_displacement_px());
+    }
     calib::save_intrinsics_file(file, o->output);
     std::printf("wrote %s\n", o->output.c_str());
   });

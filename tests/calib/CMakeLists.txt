@@ -91,6 +91,16 @@ add_test(NAME cli.calib_project
 calib_cli_failure(project_wrong_warp "the warp map is 16x16"
   ${likeness} project --calibration ${out}/proj-sim/calibration.json --warp ${inputs}/tiny.warp -o ${out}/never.png)
 set_tests_properties(cli.calib_intrinsics_simulate_and_frames cli.calib_project PROPERTIES LABELS "cli")
+# A distorted projector end to end: the bench solves its lens (--distortion), the face loop on the
+# same lens meets the thresholds with that file; a lens that folds over the image, or a malformed
+# one, is refused naming it.
+add_test(NAME cli.calib_distorted_projector
+  COMMAND sh -c "mkdir -p ${out} && ${likeness} calib intrinsics --simulate nominal --projector-distortion barrel --distortion -o ${out}/barrel.intrinsics && ${likeness} calib simulate --renderer cpu --projector-distortion barrel --intrinsics ${out}/barrel.intrinsics --json ${out}/barrel.json && grep -q '\"quality\": \"good\"' ${out}/barrel.json")
+set_tests_properties(cli.calib_distorted_projector PROPERTIES LABELS "cli")
+calib_cli_failure(folding_projector_distortion "simulated rig: the lens distortion folds"
+  ${likeness} calib simulate --renderer cpu --projector-distortion=-10,0,0,0)
+calib_cli_failure(malformed_projector_distortion "distortion '0.1,x' is not k1,k2,p1,p2"
+  ${likeness} calib simulate --renderer cpu --projector-distortion 0.1,x)
 set_tests_properties(cli.calib_project_wrong_warp PROPERTIES DEPENDS cli.calib_project)
 # On the X display (./run test sets DISPLAY): the projection shown live in a window for a second.
 add_test(NAME cli.calib_project_window
