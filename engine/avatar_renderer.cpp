@@ -211,15 +211,9 @@ void AvatarRenderer::create_face_space(uint32_t size) {
       {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},
       {3, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 8},
   }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = face_.layout;
-  desc.bindings = bindings;
-  desc.attributes = attributes;
-  desc.samples = VK_SAMPLE_COUNT_1_BIT;
-  desc.color_format = kColorFormat;
-  desc.depth_format = kDepthFormat;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = face_.layout, .bindings = bindings,
+                              .attributes = attributes, .samples = VK_SAMPLE_COUNT_1_BIT, .color_format = kColorFormat,
+                              .depth_format = kDepthFormat};
   face_space_pipeline_ = make_mesh_pipeline(context_, desc, "avatar_face_space_pipeline");
 }
 

@@ -63,16 +63,9 @@ UniquePipeline make_pipeline(Context& context, VkPipelineLayout layout, VkShader
       {4, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(CameraViewCorner, u))},
       {5, 0, VK_FORMAT_R32_SFLOAT, uint32_t(offsetof(CameraViewCorner, projector_w))},
   }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout;
-  desc.bindings = {&binding, 1};
-  desc.attributes = attributes;
-  desc.samples = VK_SAMPLE_COUNT_1_BIT;
-  desc.color_format = color_format;
-  desc.color_count = color_count;
-  desc.depth_format = kDepth;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout, .bindings = {&binding, 1},
+                              .attributes = attributes, .samples = VK_SAMPLE_COUNT_1_BIT, .color_format = color_format,
+                              .color_count = color_count, .depth_format = kDepth};
   return make_mesh_pipeline(context, desc, name);
 }
 

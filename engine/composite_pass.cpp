@@ -52,11 +52,7 @@ CompositePass::CompositePass(Context& context, Uploader& uploader, uint32_t phot
                                  sizeof(gpu::CompositeParams), "composite_pipeline_layout");
   const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_composite_vert, "composite_vert");
   const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_composite_frag, "composite_frag");
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout_;
-  desc.color_format = color_format;
+  MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout_, .color_format = color_format};
   pipeline_ = make_mesh_pipeline(context, desc, "composite_pipeline");
   const UniqueShaderModule over = make_shader_module(context, likeness_spirv_layer_over_frag, "layer_over_frag");
   desc.fragment = over;

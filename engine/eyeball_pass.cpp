@@ -118,15 +118,9 @@ UniquePipeline EyeballPass::make_pipeline(VkSampleCountFlagBits samples) const {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
       {1, 0, VK_FORMAT_R32G32_SFLOAT, 12},
   }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout_;
-  desc.bindings = {&vertex_binding, 1};
-  desc.attributes = attributes;
-  desc.samples = samples;
-  desc.color_format = color_format_;
-  desc.depth_format = depth_format_;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout_, .bindings = {&vertex_binding, 1},
+                              .attributes = attributes, .samples = samples, .color_format = color_format_,
+                              .depth_format = depth_format_};
   return make_mesh_pipeline(context_, desc, samples == samples_ ? "eyeball_pipeline" : "eyeball_face_space_pipeline");
 }
 

@@ -35,11 +35,7 @@ FxaaPass::FxaaPass(Context& context, VkFormat color_format) : context_(context) 
                                  "fxaa_pipeline_layout");
   const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_composite_vert, "fxaa_vert");
   const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_fxaa_frag, "fxaa_frag");
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout_;
-  desc.color_format = color_format;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout_, .color_format = color_format};
   pipeline_ = make_mesh_pipeline(context, desc, "fxaa_pipeline");
 }
 

@@ -127,15 +127,9 @@ FacePass make_face_pass(Context& context, VkSampler sampler, VkImageView albedo,
       {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
       {1, 1, VK_FORMAT_R32G32_SFLOAT, 0},
   }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = pass.layout;
-  desc.bindings = bindings;
-  desc.attributes = attributes;
-  desc.samples = samples;
-  desc.color_format = color_format;
-  desc.depth_format = depth_format;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = pass.layout, .bindings = bindings,
+                              .attributes = attributes, .samples = samples, .color_format = color_format,
+                              .depth_format = depth_format};
   pass.pipeline = make_mesh_pipeline(context, desc, name + "_pipeline");
   return pass;
 }

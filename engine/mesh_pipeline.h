@@ -1,7 +1,7 @@
 #pragma once
 // One graphics pipeline for dynamic rendering, described by the few things the passes (eyeballs,
 // mouth interior, face, composite, the camera view) differ in; everything else is fixed: triangle
-// lists, no culling (lids and lips fold over), dynamic viewport and scissor, colour written whole.
+// lists, no culling (lids and lips fold over), dynamic viewport and scissor, all four channels written.
 #include <cstdint>
 #include <span>
 #include <string>

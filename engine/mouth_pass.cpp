@@ -100,15 +100,9 @@ UniquePipeline MouthPass::make_pipeline(VkSampleCountFlagBits samples) const {
       {2, 0, VK_FORMAT_R32_UINT, offsetof(GpuMouthVertex, anchor)},
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(GpuMouthVertex, color)},
   }};
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout_;
-  desc.bindings = {&vertex_binding, 1};
-  desc.attributes = attributes;
-  desc.samples = samples;
-  desc.color_format = color_format_;
-  desc.depth_format = depth_format_;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout_, .bindings = {&vertex_binding, 1},
+                              .attributes = attributes, .samples = samples, .color_format = color_format_,
+                              .depth_format = depth_format_};
   return make_mesh_pipeline(context_, desc, samples == samples_ ? "mouth_pipeline" : "mouth_face_space_pipeline");
 }
 

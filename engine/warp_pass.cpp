@@ -60,11 +60,7 @@ WarpPass::WarpPass(Context& context, Uploader& uploader, const WarpMapView& map,
                                  "warp_pipeline_layout");
   const UniqueShaderModule vert = make_shader_module(context, likeness_spirv_warp_vert, "warp_vert");
   const UniqueShaderModule frag = make_shader_module(context, likeness_spirv_warp_frag, "warp_frag");
-  MeshPipelineDesc desc;
-  desc.vertex = vert;
-  desc.fragment = frag;
-  desc.layout = layout_;
-  desc.color_format = kColorFormat;
+  const MeshPipelineDesc desc{.vertex = vert, .fragment = frag, .layout = layout_, .color_format = kColorFormat};
   pipeline_ = make_mesh_pipeline(context, desc, "warp_pipeline");
 }
 
