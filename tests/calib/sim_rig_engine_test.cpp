@@ -127,8 +127,13 @@ TEST_F(SimRigEngineTest, EngineGeometryAgreesWithTheCpuReference) {
 
 // A projector with a barrel distortion (k1 -0.45, k2 0.15; border pixels move 7.3 px): the
 // engine rasterises a pinhole covering the lens's field and the lens is applied per pixel on the
-// CPU (calib/sim_rig_engine.cpp), so the same bounds hold; the distortion is really applied: the
-// CPU reference of the pinhole rig is far from it.
+// CPU (calib/sim_rig_engine.cpp), so the projector-coordinate bounds above hold unchanged. The
+// lit mask cannot agree as closely: the engine's shadow map now samples the projector's view on
+// another grid (the pinhole cover's pixels, not the lens's), and the shadow test's nearest-pixel
+// lookup decides differently at shadow edges and grazing flanks. How much a grid change alone
+// moves it is measured on the pinhole rig (the engine's projector shifted by (0.37, 0.29) px, the
+// same rays): the distorted rig's disagreement must stay within that. The distortion is really
+// applied: the CPU reference of the pinhole rig is far from the engine's distorted render.
 TEST_F(SimRigEngineTest, EngineGeometryAgreesOnADistortedProjector) {
   const auto& surface = test::prototype_surface();
   calib::SimSettings s = calib::SimSettings::preset("nominal");
@@ -143,9 +148,21 @@ TEST_F(SimRigEngineTest, EngineGeometryAgreesOnADistortedProjector) {
   EXPECT_LT(a.p99_px, kP99Px);
   EXPECT_LT(a.max_same_triangle_px, kSameTriangleMaxPx);
   EXPECT_LT(a.other_triangle, 0.001);
-  EXPECT_LT(a.lit_disagreement, kLitDisagreement);
-  EXPECT_LT(a.off_edge_disagreement, kOffEdgeDisagreement);
-  const Agreement pinhole = compare(calib::simulate_geometry(calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface), surface), gpu);
+  EXPECT_LT(a.max_point_mm, 0.005);
+
+  const calib::SimRig plain = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface);
+  calib::SimRig regridded = plain;
+  regridded.projector.intrinsics.cx += 0.37;
+  regridded.projector.intrinsics.cy += 0.29;
+  regridded.projector.intrinsics.width += 1;  // the same field: the face is far from the border
+  regridded.projector.intrinsics.height += 1;
+  const calib::SimCapture plain_cpu = calib::simulate_geometry(plain, surface);
+  const Agreement grid = compare(plain_cpu, calib::simulate_geometry_engine(context(), regridded, surface));
+  print("pinhole rig, engine's shadow grid shifted (0.37, 0.29) px", grid);
+  EXPECT_LT(a.lit_disagreement, grid.lit_disagreement);
+  EXPECT_LT(a.off_edge_disagreement, grid.off_edge_disagreement);
+
+  const Agreement pinhole = compare(plain_cpu, gpu);
   print("engine (distorted) vs CPU pinhole rig", pinhole);
   EXPECT_GT(pinhole.median_px, 100 * kMedianPx);
 }
