@@ -113,7 +113,7 @@ TEST(DistortedRig, TheLensMovesBorderPixelsBySeveralPixels) {
   EXPECT_GT(moved, 2.0);
 }
 
-TEST(DistortedRig, TheBenchRecoversK1AndK2) {
+void check_the_bench_recovers_k1_and_k2() {
   const Intrinsics& t = distorted_rig().projector.intrinsics;
   const ProjectorIntrinsics& p = bench_file().fit;
   const auto& k = p.intrinsics.distortion;
@@ -150,7 +150,7 @@ const SimRun& distorted_run() {
   return run;
 }
 
-TEST(DistortedRig, KnownDistortionMeetsTheNominalThresholds) {
+void check_known_distortion_meets_the_nominal_thresholds() {
   const SimReport& r = distorted_run().report;
   print("distorted rig, bench intrinsics", r);
   EXPECT_GE(r.decode_valid, 0.80);
@@ -160,7 +160,7 @@ TEST(DistortedRig, KnownDistortionMeetsTheNominalThresholds) {
   EXPECT_EQ(r.quality.grade, "good");
 }
 
-TEST(DistortedRig, TheSameCaptureSolvedAsAPinholeMissesThem) {
+void check_the_same_capture_solved_as_a_pinhole_misses_them() {
   const SimRun& run = distorted_run();
   const auto corr = make_correspondences(run.decode, run.capture.camera_view, 2);
   const auto misreg_of = [&](const Intrinsics& in, double& reproj) {
@@ -181,6 +181,23 @@ TEST(DistortedRig, TheSameCaptureSolvedAsAPinholeMissesThem) {
   EXPECT_GT(misreg_zeroed, 0.05);
   EXPECT_GT(misreg_zeroed, 2 * run.report.misreg_px);
   EXPECT_GT(misreg_bench_pinhole, 0.05);
+}
+
+// One test for the three: each process builds the bench and renders the rig once (15 s debug),
+// and ctest runs every test in a process of its own.
+TEST(DistortedRig, BenchRecoversTheLensWhichThenMeetsTheThresholdsAPinholeMisses) {
+  {
+    SCOPED_TRACE("the bench recovers k1 and k2");
+    check_the_bench_recovers_k1_and_k2();
+  }
+  {
+    SCOPED_TRACE("the known distortion meets the nominal thresholds");
+    check_known_distortion_meets_the_nominal_thresholds();
+  }
+  {
+    SCOPED_TRACE("the same capture solved as a pinhole misses them");
+    check_the_same_capture_solved_as_a_pinhole_misses_them();
+  }
 }
 
 // Texture coordinate -> surface point: the triangles binned by their uv bounding boxes.
