@@ -31,9 +31,9 @@ bool is_intrinsics_file(const std::string& text);
 // The lens the face solve uses, distortion included. Throws likeness::Error when the file is for
 // another output resolution, or when its distortion moves a border pixel by more than
 // `max_distortion_share` of the image diagonal. Why 5%: a rectilinear projector lens is sold with
-// 1-2% TV distortion at most (a few pixels at 640x400: the simulated wide lens of the tests moves
-// them by 2.5 px, 0.3%); 38 px at 640x400 means a fisheye, a keystone or zoom warp left on, or a fit
-// to boards that never reached the corners, none of which this model should extrapolate.
+// 1-2% TV distortion at most (a few pixels at 640x400: the tests' barrel lens moves them by
+// 7.3 px, 1% of the diagonal); 38 px at 640x400 means a fisheye, a keystone or zoom warp left on,
+// or a fit to boards that never reached the corners, none of which this model should extrapolate.
 // (A lens whose model folds over the image was already refused by the loader.)
 Intrinsics intrinsics_for_solve(const IntrinsicsFile& file, int width, int height, const std::string& source,
                                 double max_distortion_share = 0.05);
