@@ -30,6 +30,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   out["data"] = options.data_dir.string();
   out["model"] = options.model_dir.string();
   out["timing"] = report.timing_name;
+  if (!options.acoustic_adaptation.empty()) out["acoustic_adaptation"] = options.acoustic_adaptation.string();
   out["methods"] = report.methods;
   out["threads"] = report.threads;
   out["created"] = utc_now();

@@ -58,6 +58,8 @@ struct EvalOptions {
   std::vector<std::string> methods = all_methods();
   TimingSourceFactory timing;  // required
   std::string timing_name;     // what the report calls it ("aligner", "corpus")
+  // The aligner's MLLR speaker adaptation, for the report only (the timing source applies it).
+  std::filesystem::path acoustic_adaptation;
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
   bool series = false;         // keep per-frame apertures and the phone timing in the report
   ScoreOptions score;

@@ -78,7 +78,7 @@ struct SpeechAligner::Impl {
 
   explicit Impl(AlignerOptions o)
       : options(std::move(o)),
-        aligner(SphinxModelPaths{options.acoustic_model, options.dictionary, {}}),
+        aligner(SphinxModelPaths{options.acoustic_model, options.dictionary, {}, options.acoustic_mllr}),
         lexicon(Lexicon::load(Lexicon::default_path())) {
     std::error_code ec;
     if (!std::filesystem::exists(options.language_model, ec))
@@ -168,7 +168,8 @@ struct SpeechAligner::Impl {
     if (words.empty()) {
       if (!recogniser)
         recogniser = std::make_unique<SphinxDecoder>(
-            SphinxModelPaths{options.acoustic_model, options.dictionary, options.language_model});
+            SphinxModelPaths{options.acoustic_model, options.dictionary, options.language_model,
+                             options.acoustic_mllr});
       const auto heard = recogniser->recognise(a.samples);
       if (heard) words = transcript_words(heard->hypothesis);
       if (words.empty()) throw Error("speech recognition found no words in " + seconds_text(a.duration()) + " of audio");

@@ -26,6 +26,9 @@ struct AlignerOptions {
   std::filesystem::path language_model = "/usr/share/pocketsphinx/model/en-us/en-us.lm.bin";
   // Free phone decoding, the reference an alignment's acoustic score is judged against.
   std::filesystem::path phone_language_model = "/usr/share/pocketsphinx/model/en-us/en-us-phone.lm.bin";
+  // Speaker adaptation of the acoustic model: an MLLR transform (SphinxModelPaths::mllr), empty
+  // for none. Made at train time; docs/evaluation.md has what it changes.
+  std::filesystem::path acoustic_mllr;
   // An alignment whose speech frames fit their phones worse than free phone decoding by more
   // than this (SpeechAlignment::score_gap) is refused as a transcript that does not match the
   // audio. Measured (docs/speech-alignment.md): right transcripts up to 38 on GRID s1 and 46 on

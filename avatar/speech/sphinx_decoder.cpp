@@ -1,8 +1,13 @@
 #include "avatar/speech/sphinx_decoder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <sstream>
 
@@ -53,6 +58,98 @@ void require_file(const std::filesystem::path& p, const char* what) {
     throw Error("PocketSphinx " + std::string(what) + " '" + p.string() + "' not found (Debian package pocketsphinx-en-us)");
 }
 
+// The feature streams' lengths of an acoustic model, from the header of its Sphinx-III binary
+// `means` file: "s3", "key value" lines, "endhdr", a byte-order word 0x11223344, then
+// n_codebook, n_stream, n_density and one length per stream (32-bit, in the file's byte order).
+std::vector<uint32_t> model_stream_lengths(const std::filesystem::path& means) {
+  std::ifstream in(means, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& why) {
+    return Error("acoustic model means '" + means.string() + "': " + why);
+  };
+  const size_t end = bytes.find("endhdr\n");
+  if (bytes.rfind("s3\n", 0) != 0 || end == std::string::npos) throw bad("not a Sphinx-III parameter file");
+  size_t at = end + 7;
+  bool swap = false;
+  const auto word = [&]() {
+    if (at + 4 > bytes.size()) throw bad("header cut short");
+    uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    at += 4;
+    return swap ? __builtin_bswap32(v) : v;
+  };
+  const uint32_t magic = word();
+  if (magic != 0x11223344u) {
+    if (__builtin_bswap32(magic) != 0x11223344u) throw bad("no byte-order word after the header");
+    swap = true;
+  }
+  word();  // codebooks
+  const uint32_t streams = word();
+  word();  // densities
+  if (streams == 0 || streams > 16) throw bad(std::to_string(streams) + " feature streams");
+  std::vector<uint32_t> lengths;
+  for (uint32_t i = 0; i < streams; ++i) lengths.push_back(word());
+  return lengths;
+}
+
+// PocketSphinx's MLLR reader (ps_mllr_read) checks only that numbers are there: a transform of
+// another model's stream layout is applied out of bounds, and a huge count aborts inside its
+// allocator (exit(), which no caller can catch). So the whole file is checked here first:
+// n_class >= 1, the model's stream count, then per stream its length and, per class, the
+// rotation A (length x length), the bias b and the variance scale h (length each), all finite,
+// and nothing after.
+void check_mllr_file(const std::filesystem::path& mllr, const std::filesystem::path& acoustic_model) {
+  std::ifstream in(mllr);
+  if (!in) throw Error("MLLR transform '" + mllr.string() + "' not found or not readable");
+  const std::vector<uint32_t> lengths = model_stream_lengths(acoustic_model / "means");
+  std::string line;
+  int line_number = 0;
+  std::istringstream words;
+  const auto bad = [&](const std::string& why) {
+    return Error("MLLR transform '" + mllr.string() + "' line " + std::to_string(line_number) + ": " + why);
+  };
+  // The next number, or nullopt at the end of the file.
+  const auto next = [&]() -> std::optional<double> {
+    std::string token;
+    while (!(words >> token)) {
+      if (!std::getline(in, line)) return std::nullopt;
+      ++line_number;
+      words.clear();
+      words.str(line);
+    }
+    char* stop = nullptr;
+    const double v = std::strtod(token.c_str(), &stop);
+    if (stop == token.c_str() || *stop != '\0' || !std::isfinite(v)) throw bad("'" + token + "' is not a finite number");
+    return v;
+  };
+  const auto number = [&](const std::string& what) {
+    const auto v = next();
+    if (!v) throw bad("the file ends before the " + what);
+    return *v;
+  };
+  const auto text = [](double v) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", v);
+    return std::string(t);
+  };
+  const auto count = [&](const std::string& what, double expected) {
+    const double v = number(what);
+    if (v != expected)
+      throw bad(what + " is " + text(v) + ", the acoustic model '" + acoustic_model.string() + "' has " + text(expected));
+  };
+  const double classes = number("number of classes");
+  if (classes < 1 || classes > 256 || classes != std::floor(classes))
+    throw bad("number of classes " + text(classes) + " (1 to 256)");
+  count("number of feature streams", static_cast<double>(lengths.size()));
+  for (size_t i = 0; i < lengths.size(); ++i) {
+    const std::string stream = "stream " + std::to_string(i);
+    count(stream + " length", lengths[i]);
+    const size_t values = static_cast<size_t>(classes) * (lengths[i] * lengths[i] + 2 * lengths[i]);
+    for (size_t k = 0; k < values; ++k) number(stream + "'s transform (value " + std::to_string(k + 1) + " of " + std::to_string(values) + ")");
+  }
+  if (next()) throw bad("more numbers than the transform has");
+}
+
 }  // namespace
 
 std::string last_sphinx_error() { return t_last_error; }
@@ -65,9 +162,10 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
   require_file(paths.acoustic_model / "means", "acoustic model");
   require_file(paths.dictionary, "dictionary");
   if (!paths.language_model.empty()) require_file(paths.language_model, "language model");
+  if (!paths.mllr.empty()) check_mllr_file(paths.mllr, paths.acoustic_model);
   t_last_error.clear();
   const std::string hmm = paths.acoustic_model.string(), dict = paths.dictionary.string(),
-                    lm = paths.language_model.string();
+                    lm = paths.language_model.string(), mllr = paths.mllr.string();
   // -remove_silence no: the voice-activity filter drops frames and shifts every time that
   // follows a removed stretch (seen: word times 0.6-0.8 s early on GRID).
   // The default beams stay: wider ones (1e-80, wbeam 1e-60) let the right transcript of some of
@@ -81,9 +179,13 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
                          : cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(), "-lm",
                                        lm.c_str(), "-remove_silence", "no", "-samprate", "16000", nullptr);
   if (!config) throw Error(with_sphinx_cause("PocketSphinx rejected its configuration"));
+  // ps_init (its acoustic model) reads -mllr from the configuration and applies the transform.
+  if (!mllr.empty()) cmd_ln_set_str_r(config, "-mllr", mllr.c_str());
   ps_ = ps_init(config);
   cmd_ln_free_r(config);  // the decoder holds its own reference
-  if (!ps_) throw Error(with_sphinx_cause("PocketSphinx could not load the models in '" + hmm + "'"));
+  if (!ps_)
+    throw Error(with_sphinx_cause("PocketSphinx could not load the models in '" + hmm + "'" +
+                                  (mllr.empty() ? std::string() : " with the MLLR transform '" + mllr + "'")));
   // With -lm the decoder starts with its language-model search selected; its name is kept.
   if (!paths.language_model.empty()) {
     const char* name = ps_get_search(ps_);

@@ -28,6 +28,9 @@ inline constexpr const char* kSphinxSilenceWord = "<sil>";
 
 struct SphinxModelPaths {
   std::filesystem::path acoustic_model, dictionary, language_model;  // language_model may be empty
+  // An MLLR transform of the acoustic model's means and variances (SphinxTrain's mllr_solve
+  // output, PocketSphinx's -mllr): speaker adaptation made at train time. Empty: none.
+  std::filesystem::path mllr;
 };
 
 struct SphinxSegment {
@@ -60,7 +63,8 @@ struct LinearGrammar {
 
 class SphinxDecoder {
  public:
-  // Throws likeness::Error naming a missing model file or PocketSphinx's own error.
+  // Throws likeness::Error naming a missing model file, an MLLR file that does not fit the
+  // acoustic model, or PocketSphinx's own error.
   explicit SphinxDecoder(const SphinxModelPaths& paths);
   ~SphinxDecoder();
   SphinxDecoder(const SphinxDecoder&) = delete;

@@ -18,6 +18,7 @@ struct EvalCli {
   std::filesystem::path ids_file;
   std::string split = "all";
   std::string timing = "aligner";
+  std::filesystem::path acoustic_adaptation;
   bool no_text = false;
 };
 
@@ -67,6 +68,11 @@ void add_eval_command(CLI::App& app) {
                   "Phone timing: aligner (the speech path: audio + transcript through PocketSphinx) or corpus "
                   "(align-file word times, phones split evenly; a diagnostic)")
       ->capture_default_str()->check(CLI::IsMember({"aligner", "corpus"}));
+  // An explicit option, not picked up from the model folder: eval is the measurement of what
+  // the adaptation changes, so the baseline and the adapted run must differ only by this flag.
+  cmd->add_option("--acoustic-adaptation", cli->acoustic_adaptation,
+                  "MLLR transform of PocketSphinx's acoustic model for the aligner (e.g. "
+                  "avatar/models/grid-s1/acoustic.mllr; docs/evaluation.md)");
   cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)");
   cmd->add_flag("--no-text", cli->no_text, "Skip timing the text path (text_rtf)");
   cmd->add_flag("--series", o.series, "Also write per-frame inner-lip apertures and each clip's phone timing");
@@ -83,7 +89,14 @@ void add_eval_command(CLI::App& app) {
     if (options.work_dir.empty()) options.work_dir = json_dir / "eval-work";
     options.text_path = !cli->no_text;
     options.timing_name = cli->timing;
-    options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory();
+    if (!cli->acoustic_adaptation.empty() && cli->timing != "aligner")
+      throw Error("--acoustic-adaptation adapts the aligner: it needs --timing aligner");
+    speech::AlignerOptions aligner;
+    aligner.acoustic_mllr = cli->acoustic_adaptation;
+    options.acoustic_adaptation = cli->acoustic_adaptation;
+    // A first aligner here, before the run: a bad transform fails at once, not after the tracks.
+    if (!aligner.acoustic_mllr.empty()) speech::SpeechAligner check(aligner);
+    options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory(aligner);
     options.log = [](const std::string& line) { std::fprintf(stderr, "[eval] %s\n", line.c_str()); };
     const bool tty = ::isatty(2);
     options.progress = [tty](const std::string& stage, size_t done, size_t total) {

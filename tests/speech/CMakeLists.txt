@@ -21,6 +21,12 @@ add_executable(sphinx_parts_tests sphinx_parts_test.cpp)
 target_link_libraries(sphinx_parts_tests PRIVATE avatar_speech_sphinx avatar_speech avatar_audio GTest::gtest_main likeness_warnings)
 likeness_discover_tests(sphinx_parts_tests LABELS unit cpu)
 
+# MLLR adaptation of the acoustic model: bad files refused, identity = none (cpu: loads the models).
+add_executable(sphinx_mllr_tests sphinx_mllr_test.cpp)
+target_link_libraries(sphinx_mllr_tests PRIVATE avatar_speech_sphinx avatar_speech_espeak avatar_speech avatar_audio avatar_common GTest::gtest_main likeness_warnings)
+target_compile_definitions(sphinx_mllr_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(sphinx_mllr_tests LABELS cpu)
+
 add_executable(speech_aligner_data_tests speech_aligner_grid_test.cpp)
 target_link_libraries(speech_aligner_data_tests PRIVATE avatar_speech_sphinx avatar_speech avatar_audio avatar_capture GTest::gtest_main likeness_warnings)
 target_include_directories(speech_aligner_data_tests PRIVATE ${PROJECT_SOURCE_DIR})
