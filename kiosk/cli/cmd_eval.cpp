@@ -19,6 +19,7 @@ struct EvalCli {
   std::string split = "all";
   std::string timing = "aligner";
   std::filesystem::path acoustic_adaptation;
+  std::filesystem::path acoustic_model;
   bool no_text = false;
 };
 
@@ -73,6 +74,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--acoustic-adaptation", cli->acoustic_adaptation,
                   "MLLR transform of PocketSphinx's acoustic model for the aligner (e.g. "
                   "avatar/models/grid-s1/acoustic.mllr; docs/evaluation.md)");
+  cmd->add_option("--acoustic-model", cli->acoustic_model,
+                  "PocketSphinx acoustic model folder for the aligner (default: Debian's en-us; e.g. a MAP-adapted copy)");
   cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)");
   cmd->add_flag("--no-text", cli->no_text, "Skip timing the text path (text_rtf)");
   cmd->add_flag("--series", o.series, "Also write per-frame inner-lip apertures and each clip's phone timing");
@@ -89,13 +92,14 @@ void add_eval_command(CLI::App& app) {
     if (options.work_dir.empty()) options.work_dir = json_dir / "eval-work";
     options.text_path = !cli->no_text;
     options.timing_name = cli->timing;
-    if (!cli->acoustic_adaptation.empty() && cli->timing != "aligner")
-      throw Error("--acoustic-adaptation adapts the aligner: it needs --timing aligner");
+    if ((!cli->acoustic_adaptation.empty() || !cli->acoustic_model.empty()) && cli->timing != "aligner")
+      throw Error("--acoustic-adaptation and --acoustic-model change the aligner: they need --timing aligner");
     speech::AlignerOptions aligner;
     aligner.acoustic_mllr = cli->acoustic_adaptation;
+    if (!cli->acoustic_model.empty()) aligner.acoustic_model = cli->acoustic_model;
     options.acoustic_adaptation = cli->acoustic_adaptation;
     // A first aligner here, before the run: a bad transform fails at once, not after the tracks.
-    if (!aligner.acoustic_mllr.empty()) speech::SpeechAligner check(aligner);
+    if (!aligner.acoustic_mllr.empty() || !cli->acoustic_model.empty()) speech::SpeechAligner check(aligner);
     options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory(aligner);
     options.log = [](const std::string& line) { std::fprintf(stderr, "[eval] %s\n", line.c_str()); };
     const bool tty = ::isatty(2);
