@@ -101,11 +101,14 @@ void read_questions(Reader& r, ModelSet& set) {
   const long long count = r.count("questions", kMaxCount);
   for (long long q = 0; q < count; ++q) {
     const std::vector<std::string>& w = r.line("question");
-    if (w.size() < 4) r.fail("expected 'question <name> <L|R> <k> <phones...>'");
+    if (w.size() < 4) r.fail("expected 'question <name> <L|R|LL|RR> <k> <phones...>'");
     Question question;
     question.name = w[1];
-    if (w[2] != "L" && w[2] != "R") r.fail("question '" + question.name + "': context must be L or R");
-    question.context = w[2] == "L" ? Context::Left : Context::Right;
+    if (w[2] == "L") question.context = Context::Left;
+    else if (w[2] == "R") question.context = Context::Right;
+    else if (w[2] == "LL") question.context = Context::LeftLeft;
+    else if (w[2] == "RR") question.context = Context::RightRight;
+    else r.fail("question '" + question.name + "': context must be L, R, LL or RR");
     const long long k = r.integer(3, 1, kMaxPhones, "question '" + question.name + "' phone count");
     r.expect_words(static_cast<size_t>(k) + 4, "question '" + question.name + "'");
     question.phones.assign(w.begin() + 4, w.end());

@@ -20,6 +20,16 @@ void put_vector(std::ostringstream& out, const char* key, const Eigen::VectorXd&
   out << '\n';
 }
 
+const char* context_letters(Context c) {
+  switch (c) {
+    case Context::Left: return "L";
+    case Context::Right: return "R";
+    case Context::LeftLeft: return "LL";
+    case Context::RightRight: return "RR";
+  }
+  return "?";
+}
+
 }  // namespace
 
 std::string format_model_set(const ModelSet& set) {
@@ -56,7 +66,7 @@ std::string format_model_set(const ModelSet& set) {
   }
   out << "questions " << set.questions.size() << '\n';
   for (const Question& q : set.questions) {
-    out << "question " << q.name << ' ' << (q.context == Context::Left ? 'L' : 'R') << ' ' << q.phones.size();
+    out << "question " << q.name << ' ' << context_letters(q.context) << ' ' << q.phones.size();
     for (const std::string& p : q.phones) out << ' ' << p;
     out << '\n';
   }

@@ -15,6 +15,12 @@ const Hmm& ModelSet::hmm(std::string_view name) const {
   return it->second;
 }
 
+int ModelSet::context_width() const {
+  for (const Question& q : questions)
+    if (q.context == Context::LeftLeft || q.context == Context::RightRight) return 2;
+  return 1;
+}
+
 Eigen::MatrixXd left_to_right_transitions(int emitting_states, double self_loop) {
   const int k = emitting_states + 2;
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(k, k);

@@ -37,8 +37,9 @@ struct Hmm {
   int transition = -1;      // index into ModelSet::transitions
 };
 
-// A decision-tree question: "is the left (right) neighbour one of `phones`?"
-enum class Context { Left, Right };
+// A decision-tree question: "is the left (right) neighbour one of `phones`?" LeftLeft and
+// RightRight ask about the phone two away (quinphone names, triphones.h).
+enum class Context { Left, Right, LeftLeft, RightRight };
 struct Question {
   std::string name;  // e.g. L_Bilabial
   Context context = Context::Left;
@@ -77,6 +78,9 @@ struct ModelSet {
 
   // Throws likeness::Error naming the model when it is absent.
   const Hmm& hmm(std::string_view name) const;
+  // Neighbours per side its context-dependent names carry: 2 when a question asks about a phone
+  // two away (quinphones), else 1 (triphones). Synthesis names its models the same way.
+  int context_width() const;
   int emitting_count(const Hmm& model) const { return static_cast<int>(model.states.size()); }
 };
 

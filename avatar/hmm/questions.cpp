@@ -62,22 +62,26 @@ std::vector<std::string> written_forms(std::span<const std::string> phones) {
   return out;
 }
 
-void add_both_sides(std::vector<Question>& out, const std::string& name, const std::vector<std::string>& phones) {
+void add_both_sides(std::vector<Question>& out, const std::string& name, const std::vector<std::string>& phones,
+                    int width) {
   out.push_back({"L_" + name, Context::Left, phones});
   out.push_back({"R_" + name, Context::Right, phones});
+  if (width < 2) return;
+  out.push_back({"LL_" + name, Context::LeftLeft, phones});
+  out.push_back({"RR_" + name, Context::RightRight, phones});
 }
 
 }  // namespace
 
-std::vector<Question> questions_from_classes(std::span<const PhoneClass> classes) {
+std::vector<Question> questions_from_classes(std::span<const PhoneClass> classes, int width) {
   std::vector<Question> out;
-  for (const PhoneClass& c : classes) add_both_sides(out, c.name, written_forms(c.phones));
+  for (const PhoneClass& c : classes) add_both_sides(out, c.name, written_forms(c.phones), width);
   return out;
 }
 
-std::vector<Question> default_english_questions() {
+std::vector<Question> default_english_questions(int width) {
   const std::vector<PhoneClass> classes = default_english_classes();
-  std::vector<Question> out = questions_from_classes(classes);
+  std::vector<Question> out = questions_from_classes(classes, width);
   std::vector<std::string> stressed, unstressed;
   for (const std::string_view p : cmu_phones()) {
     if (!has_stress_variants(p)) continue;
@@ -85,8 +89,8 @@ std::vector<Question> default_english_questions() {
     stressed.push_back(std::string(p) + "2");
     unstressed.push_back(std::string(p) + "0");
   }
-  add_both_sides(out, "StressedVowel", stressed);
-  add_both_sides(out, "UnstressedVowel", unstressed);
+  add_both_sides(out, "StressedVowel", stressed, width);
+  add_both_sides(out, "UnstressedVowel", unstressed, width);
   return out;
 }
 

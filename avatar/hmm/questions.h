@@ -23,12 +23,13 @@ struct PhoneClass {
 // single phone (AA ... ZH, SIL).
 std::vector<PhoneClass> default_english_classes();
 
-// An L_<name> and an R_<name> question per class. A vowel in a class stands for all its written
+// An L_<name> and an R_<name> question per class (width 2: also LL_<name> and RR_<name> about
+// the phones two away, for quinphone names). A vowel in a class stands for all its written
 // forms (AA, AA0, AA1, AA2), so stress variants answer as their base phone does.
-std::vector<Question> questions_from_classes(std::span<const PhoneClass> classes);
+std::vector<Question> questions_from_classes(std::span<const PhoneClass> classes, int width = 1);
 
-// questions_from_classes(default_english_classes()) plus L_/R_StressedVowel (X1, X2) and
-// L_/R_UnstressedVowel (X0) over the twelve vowels with stress variants.
-std::vector<Question> default_english_questions();
+// questions_from_classes(default_english_classes(), width) plus L_/R_StressedVowel (X1, X2) and
+// L_/R_UnstressedVowel (X0) over the twelve vowels with stress variants (and LL_/RR_ ones).
+std::vector<Question> default_english_questions(int width = 1);
 
 }  // namespace likeness::hmm

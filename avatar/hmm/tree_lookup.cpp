@@ -20,22 +20,22 @@ std::vector<const StateTree*> trees_of(const ModelSet& set, std::string_view cen
 
 }  // namespace
 
-int walk_tree(const ModelSet& set, const StateTree& tree, std::string_view left, std::string_view right) {
+int walk_tree(const ModelSet& set, const StateTree& tree, const TriphoneName& name) {
   int node = 0;
   while (tree.nodes[node].question >= 0) {
     const TreeNode& n = tree.nodes[node];
     const Question& q = set.questions[n.question];
-    node = answers_yes(q, q.context == Context::Left ? left : right) ? n.yes : n.no;
+    node = answers_yes(q, context_phone(name, q.context)) ? n.yes : n.no;
   }
   return tree.nodes[node].state;
 }
 
 ResolvedModel resolve_model(const ModelSet& set, std::string_view name) {
   const TriphoneName parts = parse_triphone(name);
-  const bool has_context = !parts.left.empty() || !parts.right.empty();
+  const bool has_context = !parts.left.empty() || !parts.right.empty() || !parts.left_left.empty() ||
+                           !parts.right_right.empty();
   if (const auto exact = set.hmms.find(name); has_context && exact != set.hmms.end())
     return {exact->second.states, exact->second.transition, std::string(name)};
-  const std::string_view left = context_phone(parts, Context::Left), right = context_phone(parts, Context::Right);
   const std::vector<std::string> chain = backoff_chain(parts.centre);
   for (const std::string& centre : chain) {
     const std::vector<const StateTree*> trees = trees_of(set, centre);
@@ -45,7 +45,7 @@ ResolvedModel resolve_model(const ModelSet& set, std::string_view name) {
     out.source = "tree " + centre;
     for (const StateTree* tree : trees) {
       if (tree == nullptr) throw Error("the trees of '" + centre + "' skip a state position");
-      out.states.push_back(walk_tree(set, *tree, left, right));
+      out.states.push_back(walk_tree(set, *tree, parts));
     }
     return out;
   }

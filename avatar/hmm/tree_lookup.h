@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "avatar/hmm/model_set.h"
+#include "avatar/hmm/triphones.h"
 
 namespace likeness::hmm {
 
@@ -30,7 +31,8 @@ ResolvedModel resolve_model(const ModelSet& set, std::string_view name);
 // resolve_model(set, name).states[position]; throws likeness::Error when position is out of range.
 int state_for(const ModelSet& set, std::string_view name, int position);
 
-// Walks one tree with the given contexts; returns the leaf's pool state.
-int walk_tree(const ModelSet& set, const StateTree& tree, std::string_view left, std::string_view right);
+// Walks one tree with the contexts of `name` (a missing one reads as SIL); returns the leaf's
+// pool state.
+int walk_tree(const ModelSet& set, const StateTree& tree, const TriphoneName& name);
 
 }  // namespace likeness::hmm

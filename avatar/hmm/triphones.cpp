@@ -13,8 +13,25 @@ std::string triphone_name(std::string_view left, std::string_view centre, std::s
   return name;
 }
 
+std::string quinphone_name(std::string_view left_left, std::string_view left, std::string_view centre,
+                           std::string_view right, std::string_view right_right) {
+  std::string name;
+  if (!left_left.empty()) name.append(left_left).push_back('^');
+  name += triphone_name(left, centre, right);
+  if (!right_right.empty()) name.append("=").append(right_right);
+  return name;
+}
+
 TriphoneName parse_triphone(std::string_view name) {
   TriphoneName out;
+  if (const size_t caret = name.find('^'); caret != std::string_view::npos) {
+    out.left_left = std::string(name.substr(0, caret));
+    name.remove_prefix(caret + 1);
+  }
+  if (const size_t equals = name.find('='); equals != std::string_view::npos) {
+    out.right_right = std::string(name.substr(equals + 1));
+    name = name.substr(0, equals);
+  }
   if (const size_t minus = name.find('-'); minus != std::string_view::npos) {
     out.left = std::string(name.substr(0, minus));
     name.remove_prefix(minus + 1);
@@ -28,8 +45,14 @@ TriphoneName parse_triphone(std::string_view name) {
 }
 
 std::string_view context_phone(const TriphoneName& name, Context side) {
-  const std::string& phone = side == Context::Left ? name.left : name.right;
-  return phone.empty() ? kSilence : std::string_view(phone);
+  const std::string* phone = &name.left;
+  switch (side) {
+    case Context::Left: phone = &name.left; break;
+    case Context::Right: phone = &name.right; break;
+    case Context::LeftLeft: phone = &name.left_left; break;
+    case Context::RightRight: phone = &name.right_right; break;
+  }
+  return phone->empty() ? kSilence : std::string_view(*phone);
 }
 
 bool answers_yes(const Question& question, std::string_view phone) {
@@ -44,7 +67,13 @@ bool answers_yes(const Question& question, std::string_view phone) {
 std::set<std::string, std::less<>> default_context_free() { return {}; }
 
 std::vector<std::string> triphone_transcription(std::span<const std::string> phones,
-                                                const std::set<std::string, std::less<>>& context_free) {
+                                                const std::set<std::string, std::less<>>& context_free, int width) {
+  if (width != 1 && width != 2) throw Error("context width " + std::to_string(width) + " is not 1 or 2");
+  const auto at = [&](size_t k, int offset) -> std::string_view {
+    const long long i = static_cast<long long>(k) + offset;
+    return i >= 0 && i < static_cast<long long>(phones.size()) ? std::string_view(phones[static_cast<size_t>(i)])
+                                                               : std::string_view(kSilence);
+  };
   std::vector<std::string> out;
   out.reserve(phones.size());
   for (size_t k = 0; k < phones.size(); ++k) {
@@ -52,9 +81,10 @@ std::vector<std::string> triphone_transcription(std::span<const std::string> pho
       out.push_back(phones[k]);
       continue;
     }
-    const std::string_view left = k > 0 ? std::string_view(phones[k - 1]) : kSilence;
-    const std::string_view right = k + 1 < phones.size() ? std::string_view(phones[k + 1]) : kSilence;
-    out.push_back(triphone_name(left, phones[k], right));
+    if (width == 2)
+      out.push_back(quinphone_name(at(k, -2), at(k, -1), phones[k], at(k, 1), at(k, 2)));
+    else
+      out.push_back(triphone_name(at(k, -1), phones[k], at(k, 1)));
   }
   return out;
 }

@@ -20,11 +20,16 @@ namespace likeness::hmm {
 
 struct TriphoneName {
   std::string left, centre, right;  // left/right empty when the name has no such context
+  std::string left_left, right_right;  // the phones two away (quinphones), empty otherwise
 };
 
 std::string triphone_name(std::string_view left, std::string_view centre, std::string_view right);
+// A quinphone, HTK's way: "LL^L-C+R=RR" (wider coarticulation: lip rounding is anticipated over
+// a consonant or two, docs/training.md).
+std::string quinphone_name(std::string_view left_left, std::string_view left, std::string_view centre,
+                           std::string_view right, std::string_view right_right);
 
-// "L-C+R", "L-C", "C+R" or "C". Phone names contain neither '-' nor '+'.
+// "LL^L-C+R=RR", "L-C+R", "L-C", "C+R" or "C". Phone names contain none of '^', '-', '+', '='.
 TriphoneName parse_triphone(std::string_view name);
 
 // The neighbour a question asks about; SIL when the name has no such context.
@@ -36,10 +41,12 @@ bool answers_yes(const Question& question, std::string_view phone);
 // The default context-free set: empty (every phone, SIL included, gets its neighbours).
 std::set<std::string, std::less<>> default_context_free();
 
-// Monophone transcription -> triphone transcription (context-free phones kept as they are).
+// Monophone transcription -> triphone transcription (context-free phones kept as they are);
+// `width` 2 gives quinphones (the phones two away too, SIL beyond the ends).
 std::vector<std::string> triphone_transcription(std::span<const std::string> phones,
                                                 const std::set<std::string, std::less<>>& context_free =
-                                                    default_context_free());
+                                                    default_context_free(),
+                                                int width = 1);
 
 // Adds an HMM for every triphone in `transcriptions` that the set lacks, cloned from its centre
 // monophone: fresh copies of the centre's states (so each triphone re-estimates its own

@@ -53,7 +53,7 @@ std::vector<std::string> unit_names(const speech::PhoneTiming& timing) {
 StateSequence state_sequence(const hmm::ModelSet& set, const speech::PhoneTiming& timing) {
   validate_timing(timing);
   StateSequence out;
-  out.models = hmm::triphone_transcription(unit_names(timing));
+  out.models = hmm::triphone_transcription(unit_names(timing), hmm::default_context_free(), set.context_width());
   out.duration = std::max(timing.duration, timing.phones.back().end);
   for (size_t i = 0; i < timing.phones.size(); ++i) {
     const speech::TimedPhone& phone = timing.phones[i];

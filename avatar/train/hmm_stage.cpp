@@ -96,7 +96,8 @@ void train_tied_states(HmmStageResult& result, std::vector<hmm::Utterance>& trai
   hmm::ClusterOptions cluster;
   cluster.min_gain = options.tree_min_gain * evidence;
   cluster.min_occupancy = options.tree_min_occupancy * evidence;
-  const hmm::ClusterReport clustered = hmm::cluster_states(tri, hmm::default_english_questions(), cluster);
+  const hmm::ClusterReport clustered =
+      hmm::cluster_states(tri, hmm::default_english_questions(options.context_width), cluster);
   result.states_before_tying = clustered.states_before;
   result.tied_states = clustered.states_after;
   result.trees = int(clustered.trees.size());
@@ -141,7 +142,8 @@ HmmStageResult run_segmented(const std::vector<HmmClip>& clips, const HmmStageOp
     const speech::PhoneTiming& timing = *clips[i].phones;
     std::vector<std::string> units;
     for (const auto& p : timing.phones) units.push_back(speech::unit_name(p.phone, p.stress));
-    const std::vector<std::string> triphones = hmm::triphone_transcription(units);
+    const std::vector<std::string> triphones =
+        hmm::triphone_transcription(units, hmm::default_context_free(), options.context_width);
     // Deltas over the whole clip, so a segment's first and last frames see their neighbours.
     const Eigen::MatrixXd features = hmm_features(upsample_frames(clips[i].alphas, options.upsample));
     auto mono = phone_segments(clips[i].id, features, fps, timing, units);
@@ -239,8 +241,8 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
 
   // Triphones, cloned from the monophones; then tied by the trees.
   std::vector<hmm::Utterance> dev_tri = dev;
-  for (auto& u : train) u.models = hmm::triphone_transcription(u.models);
-  for (auto& u : dev_tri) u.models = hmm::triphone_transcription(u.models);
+  for (auto& u : train) u.models = hmm::triphone_transcription(u.models, hmm::default_context_free(), options.context_width);
+  for (auto& u : dev_tri) u.models = hmm::triphone_transcription(u.models, hmm::default_context_free(), options.context_width);
   train_tied_states(result, train, dev, dev_tri, 1.0, options, run, log);
   return result;
 }

@@ -47,6 +47,8 @@ struct HmmStageOptions {
   int upsample = 4;
   int segment_states = 3;
   int silence_states = 5;  // GRID's leading silence is 0.5-0.9 s, and the lips move in its last part
+  // Neighbours per side in the context-dependent names and questions: 1 triphones, 2 quinphones.
+  int context_width = 1;
   int threads = 2;
 };
 

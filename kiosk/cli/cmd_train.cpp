@@ -28,6 +28,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--phone-states", options->hmm.segment_states,
                   "Emitting states per phone model (training on acoustic phone segments)")
       ->capture_default_str()->check(CLI::Range(1, 8));
+  cmd->add_option("--context-width", options->hmm.context_width,
+                  "Neighbours per side the context-dependent models see: 1 triphones, 2 quinphones")
+      ->capture_default_str()->check(CLI::Range(1, 2));
   cmd->add_option("--upsample", options->hmm.upsample,
                   "Video frames (25 fps) upsampled by this factor for the HMMs (4: 100 fps)")
       ->capture_default_str()->check(CLI::Range(1, 16));

@@ -121,7 +121,7 @@ TEST(Backoff, EveryPhoneInAnyContextGetsValidStates) {
         const TriphoneName parts = parse_triphone(name);
         for (const StateTree& t : set.trees) {
           if (t.centre != parts.centre) continue;
-          ASSERT_EQ(walk_tree(set, t, parts.left, parts.right), m.states[t.position]) << name;
+          ASSERT_EQ(walk_tree(set, t, parts), m.states[t.position]) << name;
         }
       } else {
         ASSERT_EQ(m.source.rfind("tree ", 0), 0u) << name << " answered by " << m.source;

@@ -51,6 +51,55 @@ const TreeSummary& summary_of(const ClusterReport& report, int position) {
   throw std::runtime_error("no tree");
 }
 
+// The same AA1 statistics named as quinphones S^L-AA1+T=RR, with state 0 moved when the phone two
+// to the right is rounded (UW1): only a width-2 question set can see it.
+ModelSet planted_far_right_statistics() {
+  ModelSet set;
+  set.dim = 3;
+  set.variance_floor = Eigen::VectorXd::Constant(3, 1e-3);
+  add_model(set, "AA1", left_to_right_transitions(2));
+  add_model(set, "SIL", left_to_right_transitions(3));
+  const std::vector<std::string> far = {"UW1", "IY1", "AE1", "EH1"};
+  std::vector<std::vector<std::string>> transcriptions;
+  for (const std::string& l : kLefts)
+    for (const std::string& rr : far) transcriptions.push_back({quinphone_name("S", l, "AA1", "T", rr)});
+  clone_triphones(set, transcriptions);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (const std::string& l : kLefts)
+    for (const std::string& rr : far)
+      for (int p = 0; p < 2; ++p) {
+        State& s = set.states[set.hmm(quinphone_name("S", l, "AA1", "T", rr)).states[p]];
+        s.mean = Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        if (p == 0 && rr == "UW1") s.mean[0] += kEffect;
+        s.variance = Eigen::VectorXd::Constant(3, kVariance);
+        s.occupancy = kOccupancy;
+      }
+  return set;
+}
+
+TEST(Clustering, PlantedFarRightEffectNeedsQuinphoneQuestions) {
+  ModelSet wide = planted_far_right_statistics();
+  const ClusterReport report = cluster_states(wide, default_english_questions(2), {50.0, 100.0});
+  EXPECT_EQ(wide.context_width(), 2);
+  const TreeSummary& first = summary_of(report, 0);
+  EXPECT_EQ(first.root_question.substr(0, 3), "RR_") << first.root_question;
+  EXPECT_EQ(first.leaves, 2);
+  const int rounded = state_for(wide, "S^K-AA1+T=UW1", 0), spread = state_for(wide, "S^K-AA1+T=IY1", 0);
+  EXPECT_NE(rounded, spread);
+  EXPECT_NEAR(wide.states[rounded].mean[0] - wide.states[spread].mean[0], kEffect, 0.05);
+  // An unseen quinphone follows the tree by its far right phone.
+  EXPECT_EQ(state_for(wide, "Z^ZH-AA1+K=UW1", 0), rounded);
+
+  // Negative control: with the triphone questions alone the effect is invisible (the near
+  // contexts carry none of it), so the tree cannot split on it.
+  ModelSet narrow = planted_far_right_statistics();
+  const ClusterReport triphone_only = cluster_states(narrow, default_english_questions(1), {50.0, 100.0});
+  EXPECT_EQ(narrow.context_width(), 1);
+  EXPECT_NE(summary_of(triphone_only, 0).root_question.substr(0, 3), "RR_");
+  EXPECT_EQ(summary_of(triphone_only, 0).leaves, 1) << "no near-context question explains it";
+}
+
 TEST(Clustering, PlantedLeftBilabialEffectSplitsFirstOnLBilabial) {
   ModelSet set = planted_triphone_statistics();
   const std::vector<Question> questions = default_english_questions();

@@ -29,9 +29,13 @@ ModelSet clustered_example() {
     s.mean += Eigen::Vector3d(normal(rng), normal(rng), normal(rng)) * 0.3;
     s.occupancy = 50.0 + 10.0 * std::abs(normal(rng));
   }
+  // LL_/RR_ questions too: a quinphone set's questions must survive the file (the trees here are
+  // over triphone names, where the far phones read as SIL).
   const std::vector<Question> questions = {{"L_A", Context::Left, {"A"}},
                                            {"R_B", Context::Right, {"B"}},
-                                           {"L_SIL", Context::Left, {"SIL"}}};
+                                           {"L_SIL", Context::Left, {"SIL"}},
+                                           {"LL_A", Context::LeftLeft, {"A"}},
+                                           {"RR_B", Context::RightRight, {"B"}}};
   cluster_states(set, questions, {0.1, 10.0});
   return set;
 }
@@ -89,6 +93,7 @@ TEST(ModelFile, RoundTripIsExact) {
   const ModelSet loaded = load_model_set(path, 3);
   expect_equal(set, loaded);
   EXPECT_EQ(format_model_set(loaded), read_file(path));
+  EXPECT_EQ(loaded.context_width(), 2) << "its LL_/RR_ questions make it a quinphone set";
 }
 
 // Each case edits one line of a good file (the first line starting with `prefix`) and expects an
@@ -130,9 +135,9 @@ TEST(ModelFile, EachCorruptionHasAClearError) {
       {"hmm transition index", "hmm A ", [](const std::string& l) { return replace_word(l, 2, "99"); }, "transition index 99 is out of range"},
       {"hmm state count", "hmm A ", [](const std::string& l) { return replace_word(l, 3, "3") + " 0"; }, "has 3 states but transition"},
       {"duplicate hmm", "hmm B ", [](const std::string& l) { return replace_word(l, 1, "A"); }, "duplicate HMM 'A'"},
-      {"question context", "question L_", [](const std::string& l) { return replace_word(l, 2, "X"); }, "context must be L or R"},
+      {"question context", "question L_", [](const std::string& l) { return replace_word(l, 2, "X"); }, "context must be L, R, LL or RR"},
       {"leaf state", "leaf", [](const std::string& l) { return replace_word(l, 1, "-1"); }, "leaf state index -1 is out of range"},
-      {"node question", "node", [](const std::string& l) { return replace_word(l, 1, "3"); }, "question index 3 is out of range"},
+      {"node question", "node", [](const std::string& l) { return replace_word(l, 1, "5"); }, "question index 5 is out of range"},
       {"node cycle", "node", [](const std::string& l) { return replace_word(l, 2, "0"); }, "'yes' child 0 is out of range"},
       {"node keyword", "leaf", [](auto&) { return std::string("lief 0"); }, "expected 'node' or 'leaf'"},
       {"section order", "hmms", [](auto&) { return std::string("trees 0"); }, "expected 'hmms', found 'trees'"},

@@ -35,6 +35,31 @@ TEST(Triphones, CrossWordContextsWithSilInContext) {
   EXPECT_EQ(triphone_transcription(joined), (std::vector<std::string>{"SIL-N+B", "N-B+L", "B-L+SIL"}));
 }
 
+TEST(Triphones, QuinphoneNamesRoundTrip) {
+  EXPECT_EQ(quinphone_name("S", "B", "IH1", "N", "SIL"), "S^B-IH1+N=SIL");
+  EXPECT_EQ(quinphone_name("", "B", "IH1", "N", ""), "B-IH1+N") << "without the far phones: a triphone";
+  const TriphoneName q = parse_triphone("S^B-IH1+N=SIL");
+  EXPECT_EQ(q.left_left, "S");
+  EXPECT_EQ(q.left, "B");
+  EXPECT_EQ(q.centre, "IH1");
+  EXPECT_EQ(q.right, "N");
+  EXPECT_EQ(q.right_right, "SIL");
+  EXPECT_EQ(context_phone(q, Context::LeftLeft), "S");
+  EXPECT_EQ(context_phone(q, Context::RightRight), "SIL");
+  // A triphone asked about the phones two away reads them as SIL, as missing neighbours are.
+  EXPECT_EQ(context_phone(parse_triphone("B-IH1+N"), Context::LeftLeft), "SIL");
+  EXPECT_EQ(parse_triphone("B-IH1+N").left_left, "");
+}
+
+TEST(Triphones, WidthTwoTranscriptionSeesTwoPhonesEachSide) {
+  const std::vector<std::string> phones = {"SIL", "B", "IH1", "N", "SIL"};
+  EXPECT_EQ(triphone_transcription(phones, default_context_free(), 2),
+            (std::vector<std::string>{"SIL^SIL-SIL+B=IH1", "SIL^SIL-B+IH1=N", "SIL^B-IH1+N=SIL", "B^IH1-N+SIL=SIL",
+                                      "IH1^N-SIL+SIL=SIL"}));
+  EXPECT_EQ(triphone_transcription(phones, default_context_free(), 1), triphone_transcription(phones));
+  EXPECT_THROW(triphone_transcription(phones, default_context_free(), 3), Error);
+}
+
 TEST(Triphones, ClonesCopyStatesAndTieTransitions) {
   ModelSet set;
   set.dim = 2;
