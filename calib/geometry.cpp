@@ -50,7 +50,7 @@ Eigen::Matrix2d Intrinsics::distort_jacobian(const Vec2& p) const {
 // falls (a backtracking line search on |distort(x) - d|) cannot stall; near the root the
 // convergence is quadratic. The start, the distorted point itself, is off by the distortion's
 // displacement (at most a few percent of the radius for the lenses accepted), so 3 to 6 steps
-// reach 1e-13 in practice (tests/calib/geometry_test.cpp); kUndistortIterations bounds the loop
+// reach 1e-13 in practice (tests/calib/lens_distortion_test.cpp); kUndistortIterations bounds the loop
 // for any input, e.g. a pixel far outside the image.
 Vec2 Intrinsics::undistort(const Vec2& d) const {
   if (!distorted()) return d;
