@@ -19,6 +19,7 @@
 #include "calib/intrinsics_sim.h"
 #include "calib/projector_intrinsics.h"
 #include "calib/warp_map.h"
+#include "tests/calib/bench_fixture.h"
 #include "tests/calib/sim_fixture.h"
 
 namespace likeness::calib {
@@ -42,24 +43,13 @@ const SimRig& distorted_rig() {
 }
 
 // The bench of calib/intrinsics_sim.h with the distorted projector: its corners in the projector.
-struct Bench {
-  SimBoardCaptures captures;
-  std::vector<BoardCorners> corners;
-};
-
-const Bench& bench() {
-  static const Bench b = [] {
+const test::BenchRun& bench() {
+  static const test::BenchRun b = [] {
     IntrinsicsBench setup;
     setup.capture = SimSettings::preset("nominal");
     setup.projector = distorted_rig().projector.intrinsics;
     setup.placements = spread_board_placements(12);
-    Bench out;
-    out.captures = simulate_board_captures(setup);
-    const GrayCode code(setup.projector.width, setup.projector.height);
-    for (size_t i = 0; i < out.captures.views.size(); ++i)
-      out.corners.push_back(locate_projector_corners(out.captures.views[i].frames, code, out.captures.board, {},
-                                                     "pose " + std::to_string(i)));
-    return out;
+    return test::run_bench(setup);
   }();
   return b;
 }

@@ -19,6 +19,7 @@
 #include "calib/intrinsics_sim.h"
 #include "calib/manual_solve.h"
 #include "calib/projector_intrinsics.h"
+#include "tests/calib/bench_fixture.h"
 #include "tests/calib/sim_fixture.h"
 
 namespace likeness::calib {
@@ -28,10 +29,7 @@ using test::prototype_surface;
 
 Intrinsics true_projector() { return make_sim_rig(SimSettings::preset("nominal"), prototype_surface()).projector.intrinsics; }
 
-struct BenchRun {
-  SimBoardCaptures captures;
-  std::vector<BoardCorners> corners;
-};
+using test::BenchRun;
 
 const BenchRun& bench_run(const std::string& key, const std::vector<BoardPlacement>& placements) {
   static std::map<std::string, BenchRun> runs;
@@ -41,13 +39,7 @@ const BenchRun& bench_run(const std::string& key, const std::vector<BoardPlaceme
   bench.capture = SimSettings::preset("nominal");
   bench.projector = true_projector();
   bench.placements = placements;
-  BenchRun run;
-  run.captures = simulate_board_captures(bench);
-  const GrayCode code(bench.projector.width, bench.projector.height);
-  for (size_t i = 0; i < run.captures.views.size(); ++i)
-    run.corners.push_back(locate_projector_corners(run.captures.views[i].frames, code, run.captures.board, {},
-                                                   "pose " + std::to_string(i)));
-  return runs.emplace(key, std::move(run)).first->second;
+  return runs.emplace(key, test::run_bench(bench)).first->second;
 }
 
 const BenchRun& spread() { return bench_run("spread", spread_board_placements(12)); }

@@ -98,6 +98,17 @@ constexpr double kLitDisagreement = 0.0005, kOffEdgeDisagreement = 0.00005;
 
 class SimRigEngineTest : public test::VulkanTest {};
 
+// What every engine render must match in the CPU reference's projector coordinates and surface
+// points (the bounds above); the lit mask is checked by each test against its own bound.
+void expect_projector_agreement(const Agreement& a) {
+  EXPECT_GT(a.compared, 100000u);
+  EXPECT_LT(a.median_px, kMedianPx);
+  EXPECT_LT(a.p99_px, kP99Px);
+  EXPECT_LT(a.max_same_triangle_px, kSameTriangleMaxPx);
+  EXPECT_LT(a.other_triangle, 0.001);  // only where a fold hides one triangle behind another
+  EXPECT_LT(a.max_point_mm, 0.005);
+}
+
 TEST_F(SimRigEngineTest, EngineGeometryAgreesWithTheCpuReference) {
   const auto& surface = test::prototype_surface();
   const calib::SimRig rig = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface);
@@ -111,14 +122,9 @@ TEST_F(SimRigEngineTest, EngineGeometryAgreesWithTheCpuReference) {
               std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
   const Agreement a = compare(cpu, gpu);
   print("engine vs CPU, nominal rig", a);
-  EXPECT_GT(a.compared, 100000u);
-  EXPECT_LT(a.median_px, kMedianPx);
-  EXPECT_LT(a.p99_px, kP99Px);
-  EXPECT_LT(a.max_same_triangle_px, kSameTriangleMaxPx);
-  EXPECT_LT(a.other_triangle, 0.001);  // only where a fold hides one triangle behind another
+  expect_projector_agreement(a);
   EXPECT_LT(a.lit_disagreement, kLitDisagreement);
   EXPECT_LT(a.off_edge_disagreement, kOffEdgeDisagreement);
-  EXPECT_LT(a.max_point_mm, 0.005);
   // The same scene twice: identical (the frames' noise then depends on the seed alone).
   const calib::SimCapture again = calib::simulate_geometry_engine(context(), rig, surface);
   EXPECT_EQ(cv::norm(gpu.lit, again.lit, cv::NORM_L1), 0.0);
@@ -143,12 +149,7 @@ TEST_F(SimRigEngineTest, EngineGeometryAgreesOnADistortedProjector) {
   const calib::SimCapture gpu = calib::simulate_geometry_engine(context(), rig, surface);
   const Agreement a = compare(cpu, gpu);
   print("engine vs CPU, distorted projector", a);
-  EXPECT_GT(a.compared, 100000u);
-  EXPECT_LT(a.median_px, kMedianPx);
-  EXPECT_LT(a.p99_px, kP99Px);
-  EXPECT_LT(a.max_same_triangle_px, kSameTriangleMaxPx);
-  EXPECT_LT(a.other_triangle, 0.001);
-  EXPECT_LT(a.max_point_mm, 0.005);
+  expect_projector_agreement(a);
 
   const calib::SimRig plain = calib::make_sim_rig(calib::SimSettings::preset("nominal"), surface);
   calib::SimRig regridded = plain;

@@ -19,14 +19,20 @@ constexpr double kOccupancy = 40.0, kVariance = 0.1, kEffect = 1.0;
 
 bool bilabial(const std::string& phone) { return phone == "P" || phone == "B" || phone == "M"; }
 
-// AA1 monophone plus 40 triphones L-AA1+R; state 0's mean moves by kEffect on dimension 0 after a
-// bilabial, state 1's does not; both get a little per-triphone noise (0.02) as estimates would.
-ModelSet planted_triphone_statistics() {
+// The monophones the planted triphones are cloned from (3 dimensions).
+ModelSet aa1_and_sil() {
   ModelSet set;
   set.dim = 3;
   set.variance_floor = Eigen::VectorXd::Constant(3, 1e-3);
   add_model(set, "AA1", left_to_right_transitions(2));
   add_model(set, "SIL", left_to_right_transitions(3));
+  return set;
+}
+
+// AA1 monophone plus 40 triphones L-AA1+R; state 0's mean moves by kEffect on dimension 0 after a
+// bilabial, state 1's does not; both get a little per-triphone noise (0.02) as estimates would.
+ModelSet planted_triphone_statistics() {
+  ModelSet set = aa1_and_sil();
   std::vector<std::vector<std::string>> transcriptions;
   for (const std::string& l : kLefts)
     for (const std::string& r : kRights) transcriptions.push_back({triphone_name(l, "AA1", r)});
@@ -54,11 +60,7 @@ const TreeSummary& summary_of(const ClusterReport& report, int position) {
 // The same AA1 statistics named as quinphones S^L-AA1+T=RR, with state 0 moved when the phone two
 // to the right is rounded (UW1): only a width-2 question set can see it.
 ModelSet planted_far_right_statistics() {
-  ModelSet set;
-  set.dim = 3;
-  set.variance_floor = Eigen::VectorXd::Constant(3, 1e-3);
-  add_model(set, "AA1", left_to_right_transitions(2));
-  add_model(set, "SIL", left_to_right_transitions(3));
+  ModelSet set = aa1_and_sil();
   const std::vector<std::string> far = {"UW1", "IY1", "AE1", "EH1"};
   std::vector<std::vector<std::string>> transcriptions;
   for (const std::string& l : kLefts)
