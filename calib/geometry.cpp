@@ -48,10 +48,11 @@ Eigen::Matrix2d Intrinsics::distort_jacobian(const Vec2& p) const {
 // image and 20% beyond. On that disk distort is a smooth diffeomorphism, so the root is unique,
 // the Jacobian is invertible along the way, and a Newton step that is halved until the residual
 // falls (a backtracking line search on |distort(x) - d|) cannot stall; near the root the
-// convergence is quadratic. The start, the distorted point itself, is off by the distortion's
-// displacement (at most a few percent of the radius for the lenses accepted), so 3 to 6 steps
-// reach 1e-13 in practice (tests/calib/lens_distortion_test.cpp); kUndistortIterations bounds the loop
-// for any input, e.g. a pixel far outside the image.
+// convergence is quadratic. The start is the distorted point itself (off by the lens's
+// displacement there); the round trip is checked to 1e-6 px over whole images of strong lenses
+// (tests/calib/lens_distortion_test.cpp). kUndistortIterations bounds the loop for any input,
+// e.g. a pixel far outside the image, which may converge to a root beyond the fold (only points
+// outside the image can get there, and Device::project never sees them: in_field).
 Vec2 Intrinsics::undistort(const Vec2& d) const {
   if (!distorted()) return d;
   Vec2 x = d;
@@ -82,9 +83,21 @@ Vec2 Intrinsics::undistort(const Vec2& d) const {
 bool Intrinsics::in_field(const Vec2& p) const {
   if (!distorted()) return true;
   const auto& k = distortion;
-  const double r2 = p.squaredNorm();
-  // d/dr of r (1 + k1 r2 + k2 r2^2 + k3 r2^3)
-  return 1 + r2 * (3 * k[0] + r2 * (5 * k[1] + r2 * 7 * k[4])) > 0;
+  // g(s) = d/dr of r (1 + k1 s + k2 s^2 + k3 s^3) with s = r^2; g(0) = 1. The point is in the field
+  // when g stays positive on the whole of [0, s], not only at s: a barrel lens with k1 < 0 < k2
+  // (9 k1^2 > 20 k2) turns back and then grows again, and rays beyond the fold would land in the
+  // image. g is a cubic in s, so its minimum on [0, s] is at s or where g' = 0 (closed form).
+  const auto g = [&](double s) { return 1 + s * (3 * k[0] + s * (5 * k[1] + s * 7 * k[4])); };
+  const double s = p.squaredNorm();
+  if (!(g(s) > 0)) return false;
+  // g'(s) = 3 k1 + 10 k2 s + 21 k3 s^2
+  const double a = 21 * k[4], b = 10 * k[1], c = 3 * k[0];
+  const auto below_zero_at = [&](double critical) { return critical > 0 && critical < s && !(g(critical) > 0); };
+  if (a == 0) return b == 0 || !below_zero_at(-c / b);
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) return true;
+  const double root = std::sqrt(disc);
+  return !below_zero_at((-b - root) / (2 * a)) && !below_zero_at((-b + root) / (2 * a));
 }
 
 double Intrinsics::max_border_displacement_px() const {

@@ -52,8 +52,9 @@ struct Intrinsics {
   Vec2 distorted_of_pixel(const Vec2& px) const { return {(px.x() - cx) / fx, (px.y() - cy) / fy}; }
 
   // Whether an ideal point lies where the lens model is one-to-one: its radial part
-  // r (1 + k1 r2 + k2 r2^2 + k3 r2^3) must still grow with r there. Beyond the radius where it
-  // turns back, the polynomial folds distant rays back into the image; they are not seen.
+  // r (1 + k1 r2 + k2 r2^2 + k3 r2^3) must grow with r all the way out to it. Beyond the first
+  // radius where it turns back, the polynomial folds distant rays back into the image (even where
+  // it grows again further out); they are not seen.
   bool in_field(const Vec2& ideal) const;
 
   // Largest displacement (pixels) the distortion causes anywhere on the image's border.

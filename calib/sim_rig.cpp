@@ -54,6 +54,9 @@ SimSettings SimSettings::preset(const std::string& name) {
 
 std::array<double, 5> parse_distortion(const std::string& text) {
   if (text == "barrel") return {-0.45, 0.15, 0, 0, 0};
+  // getline yields no empty last item for a trailing comma: refused here, as an empty item is.
+  if (text.empty() || text.back() == ',')
+    throw Error("distortion '" + text + "' is not k1,k2,p1,p2[,k3] (numbers) or 'barrel'");
   std::array<double, 5> k{};
   std::stringstream in(text);
   std::string item;

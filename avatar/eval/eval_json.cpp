@@ -31,6 +31,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   out["model"] = options.model_dir.string();
   out["timing"] = report.timing_name;
   if (!options.acoustic_adaptation.empty()) out["acoustic_adaptation"] = options.acoustic_adaptation.string();
+  if (!options.acoustic_model.empty()) out["acoustic_model"] = options.acoustic_model.string();
   out["methods"] = report.methods;
   out["threads"] = report.threads;
   out["created"] = utc_now();

@@ -60,6 +60,7 @@ struct EvalOptions {
   std::string timing_name;     // what the report calls it ("aligner", "corpus")
   // The aligner's MLLR speaker adaptation, for the report only (the timing source applies it).
   std::filesystem::path acoustic_adaptation;
+  std::filesystem::path acoustic_model;  // empty: Debian's en-us (for the report only, too)
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
   bool series = false;         // keep per-frame apertures and the phone timing in the report
   ScoreOptions score;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -92,6 +93,38 @@ std::vector<uint32_t> model_stream_lengths(const std::filesystem::path& means) {
   return lengths;
 }
 
+// The start of a Sphinx-III binary parameter file: "s3", "key value" lines, "endhdr", then the
+// byte-order word 0x11223344 in either order. PocketSphinx's readers of such files (gauden,
+// tmat, mixture weights) call exit() on a bad header, so each is checked here first.
+void check_s3_header(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw Error("PocketSphinx acoustic model file '" + p.string() + "' not found or not readable");
+  std::string head(8192, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const size_t end = head.find("endhdr\n");
+  if (head.rfind("s3\n", 0) != 0 || end == std::string::npos || end + 11 > head.size())
+    throw Error("PocketSphinx acoustic model file '" + p.string() + "' is not a Sphinx-III parameter file");
+  uint32_t magic = 0;
+  std::memcpy(&magic, head.data() + end + 7, 4);
+  if (magic != 0x11223344u && __builtin_bswap32(magic) != 0x11223344u)
+    throw Error("PocketSphinx acoustic model file '" + p.string() + "' has no byte-order word after its header");
+}
+
+// Every file ps_init reads from an acoustic model folder (-hmm), checked before it does: a
+// missing or broken one makes some of PocketSphinx's readers exit() the process (an adapted
+// copy given to `likeness eval --acoustic-model` is the case this guards).
+void check_acoustic_model(const std::filesystem::path& dir) {
+  require_file(dir / "mdef", "acoustic model");
+  require_file(dir / "noisedict", "acoustic model");
+  for (const char* name : {"means", "variances", "transition_matrices"}) check_s3_header(dir / name);
+  std::error_code ec;
+  if (std::filesystem::exists(dir / "mixture_weights", ec))
+    check_s3_header(dir / "mixture_weights");
+  else
+    require_file(dir / "sendump", "acoustic model (or its mixture_weights)");
+}
+
 // PocketSphinx's MLLR reader (ps_mllr_read) checks only that numbers are there: a transform of
 // another model's stream layout is applied out of bounds, and a huge count aborts inside its
 // allocator (exit(), which no caller can catch). So the whole file is checked here first:
@@ -108,8 +141,8 @@ void check_mllr_file(const std::filesystem::path& mllr, const std::filesystem::p
   const auto bad = [&](const std::string& why) {
     return Error("MLLR transform '" + mllr.string() + "' line " + std::to_string(line_number) + ": " + why);
   };
-  // The next number, or nullopt at the end of the file.
-  const auto next = [&]() -> std::optional<double> {
+  // The next word, or nullopt at the end of the file.
+  const auto next_token = [&]() -> std::optional<std::string> {
     std::string token;
     while (!(words >> token)) {
       if (!std::getline(in, line)) return std::nullopt;
@@ -117,9 +150,17 @@ void check_mllr_file(const std::filesystem::path& mllr, const std::filesystem::p
       words.clear();
       words.str(line);
     }
+    return token;
+  };
+  // PocketSphinx reads the values with %f into floats: a value beyond float's range would become
+  // infinite there, so the range checked is float's.
+  const auto next = [&]() -> std::optional<double> {
+    const auto token = next_token();
+    if (!token) return std::nullopt;
     char* stop = nullptr;
-    const double v = std::strtod(token.c_str(), &stop);
-    if (stop == token.c_str() || *stop != '\0' || !std::isfinite(v)) throw bad("'" + token + "' is not a finite number");
+    const double v = std::strtod(token->c_str(), &stop);
+    if (stop == token->c_str() || *stop != '\0' || !(std::abs(v) <= std::numeric_limits<float>::max()))
+      throw bad("'" + *token + "' is not a finite number");
     return v;
   };
   const auto number = [&](const std::string& what) {
@@ -127,18 +168,27 @@ void check_mllr_file(const std::filesystem::path& mllr, const std::filesystem::p
     if (!v) throw bad("the file ends before the " + what);
     return *v;
   };
+  // Counts are read with %d: "13.0" would be read as 13 and leave ".0" as the next value, every
+  // number after it one place off. So a count must be written as digits alone.
+  const auto integer = [&](const std::string& what) {
+    const auto token = next_token();
+    if (!token) throw bad("the file ends before the " + what);
+    if (token->empty() || token->size() > 9 || token->find_first_not_of("0123456789") != std::string::npos)
+      throw bad(what + " '" + *token + "' is not a whole number written in digits");
+    return std::stod(*token);
+  };
   const auto text = [](double v) {
     char t[32];
     std::snprintf(t, sizeof t, "%g", v);
     return std::string(t);
   };
   const auto count = [&](const std::string& what, double expected) {
-    const double v = number(what);
+    const double v = integer(what);
     if (v != expected)
       throw bad(what + " is " + text(v) + ", the acoustic model '" + acoustic_model.string() + "' has " + text(expected));
   };
-  const double classes = number("number of classes");
-  if (classes < 1 || classes > 256 || classes != std::floor(classes))
+  const double classes = integer("number of classes");
+  if (classes < 1 || classes > 256)
     throw bad("number of classes " + text(classes) + " (1 to 256)");
   count("number of feature streams", static_cast<double>(lengths.size()));
   for (size_t i = 0; i < lengths.size(); ++i) {
@@ -158,8 +208,7 @@ SphinxDecoder::SphinxDecoder(const SphinxModelPaths& paths) {
   quiet_sphinx_log();
   // Checked here: for some broken model files sphinxbase calls exit() (E_FATAL), which no
   // caller could catch, so the cheap checks come first.
-  require_file(paths.acoustic_model / "mdef", "acoustic model");
-  require_file(paths.acoustic_model / "means", "acoustic model");
+  check_acoustic_model(paths.acoustic_model);
   require_file(paths.dictionary, "dictionary");
   if (!paths.language_model.empty()) require_file(paths.language_model, "language model");
   if (!paths.mllr.empty()) check_mllr_file(paths.mllr, paths.acoustic_model);

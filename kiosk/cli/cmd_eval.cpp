@@ -98,6 +98,7 @@ void add_eval_command(CLI::App& app) {
     aligner.acoustic_mllr = cli->acoustic_adaptation;
     if (!cli->acoustic_model.empty()) aligner.acoustic_model = cli->acoustic_model;
     options.acoustic_adaptation = cli->acoustic_adaptation;
+    options.acoustic_model = cli->acoustic_model;
     // A first aligner here, before the run: a bad transform fails at once, not after the tracks.
     if (!aligner.acoustic_mllr.empty() || !cli->acoustic_model.empty()) speech::SpeechAligner check(aligner);
     options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory(aligner);

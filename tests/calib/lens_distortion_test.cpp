@@ -11,6 +11,7 @@
 #include "avatar/common/error.h"
 #include "calib/calibration_file.h"
 #include "calib/geometry.h"
+#include "calib/sim_rig.h"
 
 namespace likeness::calib {
 namespace {
@@ -113,6 +114,36 @@ TEST(LensDistortion, AFoldingLensIsRefusedWithTheReason) {
   Vec2 p;
   EXPECT_FALSE(d.project(d.pose.centre() + d.pose.rotation.transpose() * Vec3(0.9, 0, 1), p));
   EXPECT_TRUE(d.project(d.pose.centre() + d.pose.rotation.transpose() * Vec3(0.3, 0, 1), p));
+}
+
+// A barrel lens with k1 < 0 < k2 (9 k1^2 > 20 k2): r (1 + k1 r^2 + k2 r^4) turns back between
+// r = 1.95 and 5.12 and grows again beyond, through 0 at r = 6.0 (a ray 80 degrees off axis would
+// land next to the principal point). The image is well inside the first fold (corner radius 0.78
+// here), so the lens is accepted, and rays past the fold must not be projected, also where the
+// polynomial grows again.
+TEST(LensDistortion, RaysBeyondTheFirstFoldAreNotSeenWhereThePolynomialGrowsAgain) {
+  const Device d = wide_device({-0.1, 0.002, 0, 0, 0});
+  EXPECT_EQ(check_distortion(d.intrinsics), "");
+  const auto ray = [&](double r) -> Vec3 { return d.pose.centre() + d.pose.rotation.transpose() * Vec3(r, 0, 1); };
+  Vec2 p;
+  EXPECT_TRUE(d.project(ray(0.5), p));
+  EXPECT_TRUE(d.project(ray(1.8), p)) << "before the fold";
+  EXPECT_FALSE(d.project(ray(3.0), p)) << "inside the fold";
+  EXPECT_FALSE(d.project(ray(6.0), p)) << "growing again, the radial map near 0: it would land in the image";
+  EXPECT_FALSE(d.project(ray(7.0), p)) << "growing again, still beyond the first fold";
+  // The same with k3 (the cubic's critical points in closed form).
+  const Device cubic = wide_device({-0.1, 0.002, 0, 0, 1e-6});
+  EXPECT_EQ(check_distortion(cubic.intrinsics), "");
+  EXPECT_TRUE(cubic.project(ray(1.8), p));
+  EXPECT_FALSE(cubic.project(ray(7.0), p));
+}
+
+TEST(LensDistortion, TheSimulatedLensOptionIsParsedStrictly) {
+  EXPECT_EQ(parse_distortion("barrel"), (std::array<double, 5>{-0.45, 0.15, 0, 0, 0}));
+  EXPECT_EQ(parse_distortion("-0.1,0.02,0,0.001"), (std::array<double, 5>{-0.1, 0.02, 0, 0.001, 0}));
+  EXPECT_EQ(parse_distortion("-0.1,0.02,0,0,0.003")[4], 0.003);
+  for (const char* bad : {"", "0.1,0,0,0,", "0.1,,0,0", "0.1,0,0", "0.1,0,0,0,0,0", "0.1,x,0,0", "nan,0,0,0"})
+    EXPECT_THROW(parse_distortion(bad), Error) << bad;
 }
 
 Calibration distorted_calibration() {

@@ -81,6 +81,57 @@ TEST(SphinxMllr, MissingOrMalformedTransformsAreRefusedWithTheirCause) {
   expect_refused("short_stream.mllr", transform_text(1, 0, 3, 12), "stream 0 length is 12");
   expect_refused("truncated.mllr", transform_text(1, 0, 3, 13, 5), "ends before the stream 2's transform (value 191 of 195)");
   expect_refused("trailing.mllr", transform_text(1, 0) + "7\n", "more numbers than the transform has");
+  // PocketSphinx reads counts with %d ("13.0" would leave ".0" as the next value, every number
+  // after it one place off) and values into floats (1e39 would become infinite there).
+  std::string decimal_count = transform_text(1, 0);
+  decimal_count.replace(decimal_count.find("\n13\n"), 4, "\n13.0\n");
+  expect_refused("decimal_count.mllr", decimal_count, "stream 0 length '13.0' is not a whole number written in digits");
+  std::string huge = transform_text(1, 0);
+  huge.replace(huge.find("\n13\n") + 4, 1, "1e39");
+  expect_refused("huge.mllr", huge, "'1e39' is not a finite number");
+}
+
+// A copy of the en-us model folder (links to its files) with one file missing or replaced.
+fs::path model_copy(const std::string& name, const std::string& drop, const std::string& replacement = "") {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "sphinx_models" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(kAcousticModel)) {
+    const std::string file = entry.path().filename().string();
+    if (file == drop) {
+      if (!replacement.empty()) std::ofstream(dir / file) << replacement;
+      continue;
+    }
+    fs::create_symlink(fs::absolute(entry.path()), dir / file);
+  }
+  return dir;
+}
+
+std::string model_error(const fs::path& model) {
+  try {
+    SphinxDecoder d(SphinxModelPaths{model, AlignerOptions{}.dictionary, {}, {}});
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Some of PocketSphinx's model readers exit() the process on a missing or broken file: every
+// file is checked before it reads them, and the error names the file.
+TEST(SphinxModel, MissingOrBrokenModelFilesAreRefusedBeforePocketSphinxReadsThem) {
+  EXPECT_EQ(model_error(model_copy("complete", "")), "") << "the copy itself loads";
+  const fs::path no_variances = model_copy("no_variances", "variances");
+  EXPECT_NE(model_error(no_variances).find((no_variances / "variances").string() + "' not found"), std::string::npos)
+      << model_error(no_variances);
+  const fs::path bad_tmat = model_copy("bad_tmat", "transition_matrices", "not a parameter file\n");
+  EXPECT_NE(model_error(bad_tmat).find("transition_matrices' is not a Sphinx-III parameter file"), std::string::npos)
+      << model_error(bad_tmat);
+  const fs::path no_order = model_copy("no_order", "variances", "s3\nversion 1.0\nendhdr\nxxxx");
+  EXPECT_NE(model_error(no_order).find("no byte-order word"), std::string::npos) << model_error(no_order);
+  const fs::path no_weights = model_copy("no_weights", "sendump");
+  EXPECT_NE(model_error(no_weights).find("sendump"), std::string::npos) << model_error(no_weights);
+  const fs::path no_noise = model_copy("no_noise", "noisedict");
+  EXPECT_NE(model_error(no_noise).find("noisedict"), std::string::npos) << model_error(no_noise);
 }
 
 TEST(SphinxMllr, IdentityAlignsAsNoneAndARealTransformChangesTheFit) {
