@@ -9,23 +9,15 @@
 
 namespace likeness::app {
 
-AvatarScene::AvatarScene(engine::Context& context, const AvatarAssets& assets, const AvatarView& view)
-    : context_(context), face_(make_face_scene(assets.mesh, assets.basis)), view_(view) {
-  if (assets.basis)
-    for (uint32_t b = 0; b < assets.basis->blend_shape_count; ++b)
-      if (assets.basis->names[assets.basis->mode_count + b] == "blink") blink_index_ = b;
-  blend_weights_.assign(face_.model.blend_shape_count, 0.0f);
-
+engine::AvatarDesc face_parts_desc(const FaceScene& face, const AvatarAssets& assets) {
   engine::AvatarDesc desc;
-  desc.model = &face_.model;
-  desc.mesh = face_.mesh;
+  desc.model = &face.model;
+  desc.mesh = face.mesh;
   desc.face_texture = {assets.face_texture.width, assets.face_texture.height, assets.face_texture.pixels};
   for (const EyeballAsset& eye : assets.eyes)
     desc.eyes.push_back({eye.centre, eye.radius, eye.texture.width, eye.texture.height, eye.texture.pixels});
   desc.mouth = assets.mouth;
-  desc.background = {assets.background.width, assets.background.height, assets.background.pixels};
-  // The depth range holds the face, the eyeballs and the mouth interior.
-  float z_lo = face_.bounds_lo.z, z_hi = face_.bounds_hi.z;
+  float z_lo = face.bounds_lo.z, z_hi = face.bounds_hi.z;
   for (const EyeballAsset& eye : assets.eyes) {
     z_lo = std::min(z_lo, eye.centre.z - eye.radius);
     z_hi = std::max(z_hi, eye.centre.z + eye.radius);
@@ -34,7 +26,28 @@ AvatarScene::AvatarScene(engine::Context& context, const AvatarAssets& assets, c
     z_lo = std::min(z_lo, v.position.z);
     z_hi = std::max(z_hi, v.position.z);
   }
-  desc.framing = {assets.background_lo, assets.background_hi, z_lo, z_hi, view.fit};
+  desc.framing.z_lo = z_lo;
+  desc.framing.z_hi = z_hi;
+  return desc;
+}
+
+std::optional<uint32_t> blink_blend_shape(const std::optional<motion::Basis>& basis) {
+  if (basis)
+    for (uint32_t b = 0; b < basis->blend_shape_count; ++b)
+      if (basis->names[basis->mode_count + b] == "blink") return b;
+  return std::nullopt;
+}
+
+AvatarScene::AvatarScene(engine::Context& context, const AvatarAssets& assets, const AvatarView& view)
+    : context_(context), face_(make_face_scene(assets.mesh, assets.basis)), view_(view),
+      blink_index_(blink_blend_shape(assets.basis)) {
+  blend_weights_.assign(face_.model.blend_shape_count, 0.0f);
+
+  engine::AvatarDesc desc = face_parts_desc(face_, assets);
+  desc.background = {assets.background.width, assets.background.height, assets.background.pixels};
+  desc.framing.lo = assets.background_lo;
+  desc.framing.hi = assets.background_hi;
+  desc.framing.fit = view.fit;
   desc.post_aa = view.aa;
 
   engine::RenderSettings settings;

@@ -66,6 +66,14 @@ struct AvatarPose {
 // outlive the pose.
 AvatarPose track_pose(const synth::MotionTrack& track, int frame, std::vector<float>& alphas);
 
+// The engine's description of an avatar's face, eyeballs and mouth interior (shared by the photo
+// view and the projection's face space), with the framing's depth range holding all three: the
+// eyeballs lie behind the face's own depth range and would be clipped away. The caller adds the
+// background and the framing's extent and fit.
+engine::AvatarDesc face_parts_desc(const FaceScene& face, const AvatarAssets& assets);
+// The "blink" blend shape's index among the basis's blend shapes, if it has one.
+std::optional<uint32_t> blink_blend_shape(const std::optional<motion::Basis>& basis);
+
 class AvatarScene {
  public:
   // Throws likeness::Error when the parts do not fit together (basis vs. mesh, anchors, sizes).

@@ -11,10 +11,7 @@ namespace likeness::app {
 
 FaceSpaceProjection::FaceSpaceProjection(engine::Context& context, const AvatarAssets& assets, engine::WarpMapView map,
                                          const ProjectionView& view)
-    : face_(make_face_scene(assets.mesh, assets.basis)), view_(view) {
-  if (assets.basis)
-    for (uint32_t b = 0; b < assets.basis->blend_shape_count; ++b)
-      if (assets.basis->names[assets.basis->mode_count + b] == "blink") blink_index_ = b;
+    : face_(make_face_scene(assets.mesh, assets.basis)), view_(view), blink_index_(blink_blend_shape(assets.basis)) {
   blend_weights_.assign(face_.model.blend_shape_count, 0.0f);
   map_uvm_.assign(map.uvm.begin(), map.uvm.end());
   map_width_ = map.width;
@@ -22,25 +19,11 @@ FaceSpaceProjection::FaceSpaceProjection(engine::Context& context, const AvatarA
 
   // Face space gets the face, the eyeballs and the mouth interior; the photo is the renderer's
   // other pass (its ordinary output, unused here, stays a minimal 16x16).
-  engine::AvatarDesc desc;
-  desc.model = &face_.model;
-  desc.mesh = face_.mesh;
-  desc.face_texture = {assets.face_texture.width, assets.face_texture.height, assets.face_texture.pixels};
-  for (const EyeballAsset& eye : assets.eyes)
-    desc.eyes.push_back({eye.centre, eye.radius, eye.texture.width, eye.texture.height, eye.texture.pixels});
-  desc.mouth = assets.mouth;
-  // The depth range holds the face, the eyeballs and the mouth interior (as AvatarScene's): the
-  // eyeballs lie behind the face's own depth range and would be clipped away.
-  float z_lo = face_.bounds_lo.z, z_hi = face_.bounds_hi.z;
-  for (const EyeballAsset& eye : assets.eyes) {
-    z_lo = std::min(z_lo, eye.centre.z - eye.radius);
-    z_hi = std::max(z_hi, eye.centre.z + eye.radius);
-  }
-  for (const engine::MouthVertex& v : assets.mouth.vertices) {
-    z_lo = std::min(z_lo, v.position.z);
-    z_hi = std::max(z_hi, v.position.z);
-  }
-  desc.framing = {glm::vec2(face_.bounds_lo), glm::vec2(face_.bounds_hi), z_lo, z_hi, engine::PhotoFit::Contain};
+  // The depth range holds the eyeballs and the mouth interior too (face_parts_desc).
+  engine::AvatarDesc desc = face_parts_desc(face_, assets);
+  desc.framing.lo = glm::vec2(face_.bounds_lo);
+  desc.framing.hi = glm::vec2(face_.bounds_hi);
+  desc.framing.fit = engine::PhotoFit::Contain;
   engine::RenderSettings settings;
   settings.width = settings.height = 16;
   settings.samples = 1;
