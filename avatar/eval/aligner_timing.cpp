@@ -4,6 +4,7 @@
 
 #include "avatar/audio/audio_file.h"
 #include "avatar/common/error.h"
+#include "avatar/eval/thread_cpu_clock.h"
 
 namespace likeness::eval {
 namespace {
@@ -17,6 +18,7 @@ class AlignerTiming final : public TimingSource {
     const audio::Audio audio = audio::load_audio(clip.video, 16000);
     out.audio_seconds = audio.duration();
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     speech::SpeechAlignment alignment;
     try {
       alignment = aligner_.align(audio, clip.transcript());
@@ -24,6 +26,7 @@ class AlignerTiming final : public TimingSource {
       throw Error("clip '" + clip.id + "': speech alignment failed: " + e.what());
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.cpu_seconds = thread_cpu_seconds() - cpu_start;
     out.timing = std::move(alignment.timing);
     for (const auto& w : alignment.words) out.words.push_back({w.word, w.start, w.end});
     out.warnings = std::move(alignment.warnings);

@@ -32,6 +32,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   out["timing"] = report.timing_name;
   if (!options.acoustic_adaptation.empty()) out["acoustic_adaptation"] = options.acoustic_adaptation.string();
   if (!options.acoustic_model.empty()) out["acoustic_model"] = options.acoustic_model.string();
+  out["boundary_corrections"] = options.boundary_corrections.empty() ? json(nullptr) : json(options.boundary_corrections.string());
   out["methods"] = report.methods;
   out["threads"] = report.threads;
   out["created"] = utc_now();
@@ -49,11 +50,15 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   summary["align_word_p90_ms"] = number(s.align_word_p90_ms);
   summary["word_boundaries"] = s.word_boundaries;
   summary["speech_rtf"] = number(s.speech_rtf);
+  summary["speech_wall_rtf"] = number(s.speech_wall_rtf);
   summary["text_rtf"] = number(s.text_rtf);
+  summary["text_motion_rtf"] = number(s.text_motion_rtf);
   summary["speech_audio_seconds"] = s.speech_audio_seconds;
   summary["speech_seconds"] = s.speech_seconds;
+  summary["speech_cpu_seconds"] = s.speech_cpu_seconds;
   summary["text_audio_seconds"] = s.text_audio_seconds;
   summary["text_seconds"] = s.text_seconds;
+  summary["text_motion_cpu_seconds"] = s.text_motion_cpu_seconds;
   summary["clips"] = report.clips.size();
   summary["skipped"] = report.skipped.size();
   summary["tracks_from_cache"] = report.tracked_from_cache;
@@ -79,8 +84,10 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
                      {"word_boundary_errors_ms", c.word_boundary_errors_ms},
                      {"audio_seconds", c.audio_seconds},
                      {"speech_seconds", c.speech_seconds},
+                     {"speech_cpu_seconds", c.speech_cpu_seconds},
                      {"text_audio_seconds", c.text_audio_seconds},
                      {"text_seconds", c.text_seconds},
+                     {"text_motion_cpu_seconds", c.text_motion_cpu_seconds},
                      {"methods", methods},
                      {"notes", c.notes}});
     if (options.series) {

@@ -10,6 +10,7 @@
 
 #include "avatar/capture/dataset_tracker.h"
 #include "avatar/common/error.h"
+#include "avatar/eval/thread_cpu_clock.h"
 #include "avatar/eval/viseme_baseline.h"
 #include "avatar/hmm/model_file.h"
 #include "avatar/speech/espeak_synthesizer.h"
@@ -106,7 +107,7 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   const int modes = int(models.landmarks.modes.cols());
 
   std::map<std::string, Eigen::MatrixXd> alphas;
-  double full_seconds = 0.0;
+  double full_seconds = 0.0, full_cpu_seconds = 0.0;
   for (const std::string& method : options.methods) {
     if (method == "static") {
       alphas[method] = Eigen::MatrixXd::Zero(real.frames(), modes);
@@ -117,8 +118,9 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
     } else {
       const hmm::ModelSet& set = method == "full" ? *models.tied : *models.monophones;
       const auto start = Clock::now();
+      const double cpu_start = thread_cpu_seconds();
       alphas[method] = synth::synthesize_motion(set, speech.timing, synthesis_options(real.fps)).alphas;
-      if (method == "full") full_seconds = seconds_since(start);
+      if (method == "full") full_seconds = seconds_since(start), full_cpu_seconds = thread_cpu_seconds() - cpu_start;
     }
   }
   for (const auto& [method, a] : alphas) {
@@ -133,6 +135,7 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   if (speech.audio_seconds > 0 && wants(options.methods, "full")) {
     out.audio_seconds = speech.audio_seconds;
     out.speech_seconds = speech.seconds + full_seconds;
+    out.speech_cpu_seconds = speech.cpu_seconds + full_cpu_seconds;
   }
 
   if (text != nullptr) {
@@ -140,7 +143,9 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
     const auto start = Clock::now();
     const speech::SynthesizedSpeech spoken = text->synthesize(out.transcript);
     if (!spoken.timing.phones.empty()) {
+      const double cpu_start = thread_cpu_seconds();
       synth::synthesize_motion(*models.tied, spoken.timing, synthesis_options(real.fps));
+      out.text_motion_cpu_seconds = thread_cpu_seconds() - cpu_start;
       out.text_seconds = seconds_since(start);
       out.text_audio_seconds = double(spoken.audio.size()) / spoken.sample_rate;
     }
@@ -200,6 +205,8 @@ EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std:
     boundaries.insert(boundaries.end(), c.word_boundary_errors_ms.begin(), c.word_boundary_errors_ms.end());
     s.speech_audio_seconds += c.audio_seconds;
     s.speech_seconds += c.speech_seconds;
+    s.speech_cpu_seconds += c.speech_cpu_seconds;
+    s.text_motion_cpu_seconds += c.text_motion_cpu_seconds;
     s.text_audio_seconds += c.text_audio_seconds;
     s.text_seconds += c.text_seconds;
   }
@@ -208,8 +215,10 @@ EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std:
     s.align_word_median_ms = median(boundaries);
     s.align_word_p90_ms = percentile(boundaries, 90.0);
   }
-  if (s.speech_seconds > 0) s.speech_rtf = s.speech_audio_seconds / s.speech_seconds;
+  if (s.speech_cpu_seconds > 0) s.speech_rtf = s.speech_audio_seconds / s.speech_cpu_seconds;
+  if (s.speech_seconds > 0) s.speech_wall_rtf = s.speech_audio_seconds / s.speech_seconds;
   if (s.text_seconds > 0) s.text_rtf = s.text_audio_seconds / s.text_seconds;
+  if (s.text_motion_cpu_seconds > 0) s.text_motion_rtf = s.text_audio_seconds / s.text_motion_cpu_seconds;
   return s;
 }
 

@@ -61,6 +61,7 @@ struct EvalOptions {
   // The aligner's MLLR speaker adaptation, for the report only (the timing source applies it).
   std::filesystem::path acoustic_adaptation;
   std::filesystem::path acoustic_model;  // empty: Debian's en-us (for the report only, too)
+  std::filesystem::path boundary_corrections;  // the aligner's (for the report only); empty: none
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
   bool series = false;         // keep per-frame apertures and the phone timing in the report
   ScoreOptions score;
@@ -77,8 +78,10 @@ struct ClipEval {
   int phones = 0, bilabial_segments = 0;
   std::map<std::string, MethodScore> methods;
   std::vector<double> word_boundary_errors_ms;  // |start| and |end| differences, per word
-  double audio_seconds = 0.0, speech_seconds = 0.0;  // the speech path: timing + full synthesis
-  double text_audio_seconds = 0.0, text_seconds = 0.0;  // the text path
+  double audio_seconds = 0.0, speech_seconds = 0.0;  // the speech path: timing + full synthesis, wall
+  double speech_cpu_seconds = 0.0;                    // the same in the worker thread's CPU time
+  double text_audio_seconds = 0.0, text_seconds = 0.0;  // the text path, wall (eSpeak NG in a child process)
+  double text_motion_cpu_seconds = 0.0;  // of which the motion synthesis, in thread CPU time
   std::vector<std::string> notes;
   std::vector<double> real_aperture;  // per frame, NaN where lost
   speech::PhoneTiming timing;         // the phones the methods were driven by
@@ -96,8 +99,13 @@ struct MethodSummary {
 struct EvalSummary {
   std::map<std::string, MethodSummary> methods;
   std::optional<double> align_word_median_ms, align_word_p90_ms;
-  std::optional<double> speech_rtf, text_rtf;  // seconds of audio per second of computation
-  double speech_audio_seconds = 0.0, speech_seconds = 0.0, text_audio_seconds = 0.0, text_seconds = 0.0;
+  // Seconds of audio per second of computation. speech_rtf by the worker thread's CPU time (one
+  // core, as the target states it), speech_wall_rtf by wall time on the shared machine;
+  // text_rtf by wall time (eSpeak NG runs in a child process), text_motion_rtf the motion
+  // synthesis alone by thread CPU time.
+  std::optional<double> speech_rtf, speech_wall_rtf, text_rtf, text_motion_rtf;
+  double speech_audio_seconds = 0.0, speech_seconds = 0.0, speech_cpu_seconds = 0.0;
+  double text_audio_seconds = 0.0, text_seconds = 0.0, text_motion_cpu_seconds = 0.0;
   int word_boundaries = 0;
 };
 

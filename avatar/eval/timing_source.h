@@ -23,6 +23,7 @@ struct ClipSpeech {
   std::vector<WordSpan> words;  // the source's own word times (empty: it has none to compare)
   double audio_seconds = 0.0;   // length of the audio aligned (0: no audio was read)
   double seconds = 0.0;         // wall time from audio samples to the timing
+  double cpu_seconds = 0.0;     // the same span in the calling thread's CPU time
   std::vector<std::string> warnings;
 };
 

@@ -1,5 +1,5 @@
 # speech: phone set and pronunciation dictionary (text and audio front ends come with synthesis).
-add_library(avatar_speech phone_set.cpp lexicon.cpp)
+add_library(avatar_speech phone_set.cpp lexicon.cpp boundary_corrections.cpp)
 target_link_libraries(avatar_speech PUBLIC avatar_common PRIVATE avatar_hmm likeness_warnings)
 
 # Phone timing as HTK .lab and Praat TextGrid files.

@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "avatar/common/error.h"
+#include "avatar/speech/boundary_corrections.h"
 #include "avatar/speech/espeak_synthesizer.h"
 #include "avatar/speech/lexicon.h"
 #include "avatar/speech/phone_set.h"
@@ -75,11 +76,13 @@ struct SpeechAligner::Impl {
   Lexicon lexicon;
   std::unique_ptr<EspeakSynthesizer> espeak;   // for words the dictionaries lack, when first needed
   std::map<std::string, SynthesizedSpeech> espeak_cache;
+  BoundaryCorrections corrections;
 
   explicit Impl(AlignerOptions o)
       : options(std::move(o)),
         aligner(SphinxModelPaths{options.acoustic_model, options.dictionary, {}, options.acoustic_mllr}),
         lexicon(Lexicon::load(Lexicon::default_path())) {
+    if (!options.boundary_corrections.empty()) corrections = BoundaryCorrections::load(options.boundary_corrections);
     std::error_code ec;
     if (!std::filesystem::exists(options.language_model, ec))
       throw Error("PocketSphinx language model '" + options.language_model.string() +
@@ -239,6 +242,13 @@ struct SpeechAligner::Impl {
       const auto speech = [](const TimedPhone& p) { return p.phone != kSilence; };
       out.words.front().start = std::find_if(out.timing.phones.begin(), out.timing.phones.end(), speech)->start;
       out.words.back().end = std::find_if(out.timing.phones.rbegin(), out.timing.phones.rend(), speech)->end;
+    }
+    // Last, on the repaired edges: the corrections were learned from alignments made this way.
+    if (!corrections.empty()) {
+      std::vector<TimeSpan> spans;
+      for (const auto& w : out.words) spans.push_back({w.start, w.end});
+      corrections.apply(out.timing, spans);
+      for (size_t k = 0; k < spans.size(); ++k) out.words[k].start = spans[k].start, out.words[k].end = spans[k].end;
     }
     return out;
   }

@@ -38,6 +38,9 @@ struct AlignerOptions {
   // Check + repair of the utterance's first and last phone against the audio's energy
   // (speech_edges.h). Off only to show what the decoder alone does.
   bool repair_edges = true;
+  // Word-boundary corrections learned at train time (boundary_corrections.h; a model folder's
+  // boundary_corrections.txt), applied last; empty for none.
+  std::filesystem::path boundary_corrections;
 };
 
 struct WordTime {

@@ -1,5 +1,5 @@
 # train: the stages of `likeness train` (track -> motion -> hmm -> report) over the modules.
-add_library(avatar_train motion_stage.cpp model_files.cpp model_dir.cpp lip_aperture.cpp hmm_stage.cpp hmm_segments.cpp phone_stage.cpp pipeline.cpp
+add_library(avatar_train motion_stage.cpp model_files.cpp model_dir.cpp lip_aperture.cpp hmm_stage.cpp hmm_segments.cpp phone_stage.cpp boundary_stage.cpp pipeline.cpp
   report_logs.cpp report_figures.cpp report_modes_figure.cpp report_alignment.cpp report_markdown.cpp
   report_stage.cpp)
 target_link_libraries(avatar_train PUBLIC avatar_capture avatar_motion avatar_mesh avatar_speech avatar_hmm

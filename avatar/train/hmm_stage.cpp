@@ -123,10 +123,6 @@ void train_tied_states(HmmStageResult& result, std::vector<hmm::Utterance>& trai
   result.tied = std::move(tri);
 }
 
-bool is_dev_clip(const HmmStageOptions& options, size_t index) {
-  return options.dev_every > 0 && int(index) % options.dev_every == options.dev_every - 1;
-}
-
 // Training inside the acoustic phone segments (hmm_segments.h).
 HmmStageResult run_segmented(const std::vector<HmmClip>& clips, const HmmStageOptions& options,
                              const std::function<void(const std::string&)>& log) {
@@ -245,6 +241,10 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
   for (auto& u : dev_tri) u.models = hmm::triphone_transcription(u.models, hmm::default_context_free(), options.context_width);
   train_tied_states(result, train, dev, dev_tri, 1.0, options, run, log);
   return result;
+}
+
+bool is_dev_clip(const HmmStageOptions& options, size_t index) {
+  return options.dev_every > 0 && int(index) % options.dev_every == options.dev_every - 1;
 }
 
 }  // namespace likeness::train

@@ -52,6 +52,9 @@ struct HmmStageOptions {
   int threads = 2;
 };
 
+// The held-out split: clip `index` of run_hmm_stage's clips is a dev clip (every dev_every-th).
+bool is_dev_clip(const HmmStageOptions& options, size_t index);
+
 struct PassLog {
   std::string step;  // "monophone 3/6", ...
   double log_likelihood_per_frame = 0.0;

@@ -11,6 +11,12 @@ struct ModelDir {
   std::filesystem::path landmarks() const { return dir / "landmarks.txt"; }   // likeness-landmarks 1
   std::filesystem::path monophones() const { return dir / "hmm_monophone.txt"; }  // likeness-hmm 2
   std::filesystem::path tied() const { return dir / "hmm_tied.txt"; }         // likeness-hmm 2
+  // likeness-boundary-corrections 1 (speech/boundary_corrections.h); optional
+  std::filesystem::path boundary_corrections() const { return dir / "boundary_corrections.txt"; }
+  // That file where the folder has one (models trained before it existed have none), else empty.
+  std::filesystem::path boundary_corrections_if_any() const {
+    return std::filesystem::exists(boundary_corrections()) ? boundary_corrections() : std::filesystem::path();
+  }
 };
 
 // The committed GRID s1 models: `$LIKENESS_DATA_DIR/models/grid-s1` when that variable is set

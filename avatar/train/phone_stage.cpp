@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kMagic = "likeness-phones";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 fs::path cache_file(const fs::path& dir, const std::string& id) { return dir / (id + ".phones"); }
 
@@ -35,7 +35,8 @@ bool cache_fresh(const fs::path& cache, const fs::path& media) {
 
 }  // namespace
 
-void save_phone_timing(const speech::PhoneTiming& timing, const fs::path& path) {
+void save_phone_file(const AlignedPhones& aligned, const fs::path& path) {
+  const speech::PhoneTiming& timing = aligned.timing;
   write_file_atomically(path, [&](std::ostream& out) {
     char line[160];
     out << kMagic << ' ' << kVersion << '\n';
@@ -45,15 +46,22 @@ void save_phone_timing(const speech::PhoneTiming& timing, const fs::path& path) 
       std::snprintf(line, sizeof line, "%s %d %.17g %.17g\n", p.phone.c_str(), p.stress, p.start, p.end);
       out << line;
     }
+    out << "words " << aligned.words.size() << '\n';
+    for (const auto& w : aligned.words) {
+      std::snprintf(line, sizeof line, "%.17g %.17g\n", w.start, w.end);
+      out << line;
+    }
   });
 }
 
-speech::PhoneTiming load_phone_timing(const fs::path& path) {
+AlignedPhones load_phone_file(const fs::path& path) {
   WordLineReader r(read_file(path), path.string());
   const auto& head = r.line("");
   if (head[0] != kMagic) r.fail("not a likeness phone file (bad magic '" + head[0] + "')");
-  if (head.size() != 2 || head[1] != std::to_string(kVersion)) r.fail("unsupported phone file version");
-  speech::PhoneTiming timing;
+  if (head.size() != 2 || (head[1] != "1" && head[1] != std::to_string(kVersion))) r.fail("unsupported phone file version");
+  const bool has_words = head[1] != "1";
+  AlignedPhones aligned;
+  speech::PhoneTiming& timing = aligned.timing;
   r.line("duration");
   r.expect_words(2, "'duration <seconds>'");
   timing.duration = r.real(1, "duration");
@@ -74,8 +82,21 @@ speech::PhoneTiming load_phone_timing(const fs::path& path) {
     if (!timing.phones.empty() && p.start < timing.phones.back().end - 1e-6) r.fail("phones overlap");
     timing.phones.push_back(std::move(p));
   }
-  if (!r.at_end()) r.fail("unexpected content after the last phone");
-  return timing;
+  if (has_words) {
+    r.line("words");
+    r.expect_words(2, "'words <count>'");
+    const long long words = r.integer(1, 0, count, "word count");
+    for (long long i = 0; i < words; ++i) {
+      r.line("");
+      r.expect_words(2, "'START END'");
+      const speech::TimeSpan w{r.real(0, "start"), r.real(1, "end")};
+      if (!(w.end > w.start) || w.start < 0.0) r.fail("word times out of order");
+      if (!aligned.words.empty() && w.start < aligned.words.back().end - 1e-6) r.fail("words overlap");
+      aligned.words.push_back(w);
+    }
+  }
+  if (!r.at_end()) r.fail(has_words ? "unexpected content after the last word" : "unexpected content after the last phone");
+  return aligned;
 }
 
 PhoneStageResult align_phones(const std::vector<PhoneJob>& jobs, const PhoneStageOptions& options) {
@@ -97,8 +118,11 @@ PhoneStageResult align_phones(const std::vector<PhoneJob>& jobs, const PhoneStag
       std::string problem;
       if (!cache.empty() && cache_fresh(cache, job.media)) {
         try {
-          result.timings[i] = load_phone_timing(cache);
-          ++from_cache;
+          AlignedPhones cached = load_phone_file(cache);
+          if (!cached.words.empty()) {  // a version-1 file has no words: realigned below
+            result.timings[i] = std::move(cached);
+            ++from_cache;
+          }
         } catch (const Error&) {
           // A damaged cache file is realigned below.
         }
@@ -107,8 +131,10 @@ PhoneStageResult align_phones(const std::vector<PhoneJob>& jobs, const PhoneStag
         try {
           const audio::Audio audio = audio::load_audio(job.media, 16000);
           speech::SpeechAlignment a = aligner.align(audio, job.transcript);
-          if (!cache.empty()) save_phone_timing(a.timing, cache);
-          result.timings[i] = std::move(a.timing);
+          AlignedPhones aligned{std::move(a.timing), {}};
+          for (const auto& w : a.words) aligned.words.push_back({w.start, w.end});
+          if (!cache.empty()) save_phone_file(aligned, cache);
+          result.timings[i] = std::move(aligned);
         } catch (const Error& e) {
           problem = e.what();
           ++failed;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "avatar/speech/boundary_corrections.h"
 #include "avatar/speech/phone_timing.h"
 
 namespace likeness::train {
@@ -29,8 +30,15 @@ struct PhoneStageOptions {
   std::function<void(size_t done, size_t total)> progress;
 };
 
+// One clip's alignment: its phones and its words' spans (as the aligner returned them, before any
+// boundary corrections: those are learned from these).
+struct AlignedPhones {
+  speech::PhoneTiming timing;
+  std::vector<speech::TimeSpan> words;  // empty in a version-1 file
+};
+
 struct PhoneStageResult {
-  std::vector<std::optional<speech::PhoneTiming>> timings;  // per job; empty where alignment failed
+  std::vector<std::optional<AlignedPhones>> timings;  // per job; empty where alignment failed
   size_t aligned = 0, from_cache = 0, failed = 0;
 };
 
@@ -39,9 +47,12 @@ struct PhoneStageResult {
 // acoustic model installed).
 PhoneStageResult align_phones(const std::vector<PhoneJob>& jobs, const PhoneStageOptions& options);
 
-// The cache file: "likeness-phones 1", "duration SECONDS", "phones N", then N lines
-// "PHONE STRESS START END". Throws likeness::Error "<file>:<line>: <cause>" for anything else.
-void save_phone_timing(const speech::PhoneTiming& timing, const std::filesystem::path& path);
-speech::PhoneTiming load_phone_timing(const std::filesystem::path& path);
+// The cache file: "likeness-phones 2", "duration SECONDS", "phones N", then N lines
+// "PHONE STRESS START END", then "words M" and M lines "START END" (version 1 files, without the
+// words, still load; the phones stage realigns them). Throws likeness::Error
+// "<file>:<line>: <cause>" for anything else.
+void save_phone_file(const AlignedPhones& aligned, const std::filesystem::path& path);
+AlignedPhones load_phone_file(const std::filesystem::path& path);
+inline speech::PhoneTiming load_phone_timing(const std::filesystem::path& path) { return load_phone_file(path).timing; }
 
 }  // namespace likeness::train

@@ -13,6 +13,7 @@
 #include "avatar/motion/basis_file.h"
 #include "avatar/train/model_files.h"
 #include "avatar/train/motion_stage.h"
+#include "avatar/train/boundary_stage.h"
 #include "avatar/train/hmm_stage.h"
 #include "avatar/train/phone_stage.h"
 #include "avatar/train/report_logs.h"
@@ -129,7 +130,7 @@ TrainReport run_training(const TrainOptions& options) {
   }
   // Stage phones (the aligner reuses fresh cache files, so a rerun only aligns what is missing).
   const fs::path phones_dir = work / "phones";
-  std::map<std::string, speech::PhoneTiming> phones;
+  std::map<std::string, AlignedPhones> phones;
   if (wants(options, "phones")) {
     timer.begin();
     std::vector<PhoneJob> jobs;
@@ -165,14 +166,17 @@ TrainReport run_training(const TrainOptions& options) {
       for (const auto& c : corpus.clips)
         if (const fs::path f = phones_dir / (c.id + ".phones"); fs::exists(f)) {
           try {
-            phones.emplace(c.id, load_phone_timing(f));
+            phones.emplace(c.id, load_phone_file(f));
           } catch (const Error& e) {
             options.log(std::string("warning: ") + e.what() + "; clip left out of HMM training");
           }
         }
     std::vector<fs::path> hmm_inputs{alphas_path};
     for (const auto& [id, timing] : phones) hmm_inputs.push_back(phones_dir / (id + ".phones"));
-    const bool up_to_date = fresh({mono_path, tied_path, work / "hmm_log.txt"}, hmm_inputs);
+    const fs::path corrections_path = ModelDir{options.model_dir}.boundary_corrections();
+    std::vector<fs::path> hmm_outputs{mono_path, tied_path, work / "hmm_log.txt"};
+    if (options.boundary_corrections) hmm_outputs.push_back(corrections_path);
+    const bool up_to_date = fresh(hmm_outputs, hmm_inputs);
     if (up_to_date) {
       options.log("hmm: outputs are up to date, skipped");
       report.skipped_stages.push_back("hmm");
@@ -187,9 +191,11 @@ TrainReport run_training(const TrainOptions& options) {
         if (it == by_id.end()) continue;  // a clip of an earlier, larger run
         for (const auto& w : capture::spoken_words(it->second->words)) vocabulary.insert(w);
         HmmClip clip{a.id, std::move(a.alphas), it->second->words, std::nullopt};
-        if (const auto p = phones.find(a.id); p != phones.end()) clip.phones = p->second;
+        if (const auto p = phones.find(a.id); p != phones.end()) clip.phones = p->second.timing;
         clips.push_back(std::move(clip));
       }
+      if (options.boundary_corrections && !phones.empty())
+        correct_boundaries(clips, phones, options.hmm, corrections_path, options.log);
       const speech::Lexicon lexicon =
           speech::Lexicon::load(speech::Lexicon::default_path(), {vocabulary.begin(), vocabulary.end()});
       HmmStageOptions hmm_options = options.hmm;

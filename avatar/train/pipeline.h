@@ -29,6 +29,9 @@ struct TrainOptions {
   unsigned threads = 0;             // 0 = all cores
   std::vector<std::string> stages{"track", "motion", "phones", "hmm", "report"};
   HmmStageOptions hmm;              // its threads are set from `threads`
+  // Learn word-boundary corrections for the aligner from the training clips' align files
+  // (speech/boundary_corrections.h) and train the HMMs on the corrected phones.
+  bool boundary_corrections = true;
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };

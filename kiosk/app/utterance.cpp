@@ -21,7 +21,9 @@ Utterance from_text(const UtteranceRequest& r) {
 Utterance from_recording(const UtteranceRequest& r) {
   // 16 kHz is what the aligner works at; keeping that rate avoids a second resampling.
   audio::Audio recorded = audio::load_audio(r.audio, 16000);
-  const speech::SpeechAligner aligner;
+  speech::AlignerOptions options;
+  options.boundary_corrections = r.boundary_corrections;
+  const speech::SpeechAligner aligner(options);
   speech::SpeechAlignment aligned = aligner.align(recorded, r.transcript);
   return {std::move(recorded), std::move(aligned.timing), std::move(aligned.warnings)};
 }

@@ -15,6 +15,9 @@ struct UtteranceRequest {
   std::string text_file;   // or read from this file
   std::string audio;       // or a recording (WAV, FLAC, MP4, ...)
   std::string transcript;  // what the recording says; empty: recognise it
+  // The model folder's word-boundary corrections for the aligner (ModelDir::
+  // boundary_corrections_if_any); empty: none.
+  std::string boundary_corrections;
   std::string voice = "en-us";
   int words_per_minute = 175;
 };

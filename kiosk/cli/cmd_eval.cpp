@@ -7,6 +7,7 @@
 #include "avatar/eval/aligner_timing.h"
 #include "avatar/eval/eval_json.h"
 #include "avatar/eval/eval_run.h"
+#include "avatar/train/model_dir.h"
 #include "kiosk/cli/commands.h"
 
 namespace likeness::cli {
@@ -21,6 +22,7 @@ struct EvalCli {
   std::filesystem::path acoustic_adaptation;
   std::filesystem::path acoustic_model;
   bool no_text = false;
+  bool no_boundary_corrections = false;
 };
 
 std::string figure(const std::optional<double>& v, const char* format) {
@@ -44,9 +46,11 @@ void print_summary(const eval::EvalReport& report) {
                 figure(m.aperture_r, "%.3f").c_str(), figure(m.bilabial_closure, "%.3f").c_str(),
                 figure(m.aperture_lag_ms, "%.1f").c_str());
   }
-  std::printf("word boundaries: median %s ms, p90 %s ms; speed (x real time): speech %s, text %s\n",
-              figure(s.align_word_median_ms, "%.1f").c_str(), figure(s.align_word_p90_ms, "%.1f").c_str(),
-              figure(s.speech_rtf, "%.1f").c_str(), figure(s.text_rtf, "%.1f").c_str());
+  std::printf("word boundaries: median %s ms, p90 %s ms\n", figure(s.align_word_median_ms, "%.1f").c_str(),
+              figure(s.align_word_p90_ms, "%.1f").c_str());
+  std::printf("speed (x real time): speech %s on one core (%s by wall time), text %s (its motion synthesis %s on one core)\n",
+              figure(s.speech_rtf, "%.1f").c_str(), figure(s.speech_wall_rtf, "%.1f").c_str(),
+              figure(s.text_rtf, "%.1f").c_str(), figure(s.text_motion_rtf, "%.0f").c_str());
 }
 
 }  // namespace
@@ -78,6 +82,10 @@ void add_eval_command(CLI::App& app) {
                   "PocketSphinx acoustic model folder for the aligner (default: Debian's en-us; e.g. a MAP-adapted copy)");
   cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)");
   cmd->add_flag("--no-text", cli->no_text, "Skip timing the text path (text_rtf)");
+  // Picked up from the model folder, unlike the adaptation: its HMMs were trained on the
+  // corrected phones, so synthesis must see boundaries placed the same way.
+  cmd->add_flag("--no-boundary-corrections", cli->no_boundary_corrections,
+                "Ignore the model folder's boundary_corrections.txt (the aligner's word boundaries as decoded)");
   cmd->add_flag("--series", o.series, "Also write per-frame inner-lip apertures and each clip's phone timing");
   cmd->footer("Example: likeness eval --data ../shared/data/grid-s1 --model avatar/models/grid-s1 --split dev "
               "--json out/eval-dev.json");
@@ -97,10 +105,15 @@ void add_eval_command(CLI::App& app) {
     speech::AlignerOptions aligner;
     aligner.acoustic_mllr = cli->acoustic_adaptation;
     if (!cli->acoustic_model.empty()) aligner.acoustic_model = cli->acoustic_model;
+    if (const auto corrections = train::ModelDir{options.model_dir}.boundary_corrections();
+        !cli->no_boundary_corrections && cli->timing == "aligner" && std::filesystem::exists(corrections))
+      aligner.boundary_corrections = corrections;
+    options.boundary_corrections = aligner.boundary_corrections;
     options.acoustic_adaptation = cli->acoustic_adaptation;
     options.acoustic_model = cli->acoustic_model;
     // A first aligner here, before the run: a bad transform fails at once, not after the tracks.
-    if (!aligner.acoustic_mllr.empty() || !cli->acoustic_model.empty()) speech::SpeechAligner check(aligner);
+    if (!aligner.acoustic_mllr.empty() || !cli->acoustic_model.empty() || !aligner.boundary_corrections.empty())
+      speech::SpeechAligner check(aligner);
     options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory(aligner);
     options.log = [](const std::string& line) { std::fprintf(stderr, "[eval] %s\n", line.c_str()); };
     const bool tty = ::isatty(2);

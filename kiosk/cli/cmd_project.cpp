@@ -194,6 +194,7 @@ void add_project_command(CLI::App& app) {
     if (!o->speech.text.empty() || !o->speech.text_file.empty() || !o->speech.audio.empty()) {
       const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
       const hmm::ModelSet set = hmm::load_model_set(dir.tied());
+      o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
       said = app::make_utterance(o->speech);
       for (const auto& w : said->warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
       synth::SynthesisOptions synthesis;

@@ -86,6 +86,7 @@ void add_say_command(CLI::App& app) {
     const photo::Avatar avatar = photo::load_avatar(o->avatar);
     const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
     const hmm::ModelSet set = hmm::load_model_set(dir.tied());
+    o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
     choose_size(avatar, *o);
     const app::Utterance said = app::make_utterance(o->speech);
     for (const auto& w : said.warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());

@@ -46,6 +46,7 @@ void add_synth_command(CLI::App& app) {
     // The model before the (slower) speech step, so a bad model folder fails first.
     const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : std::filesystem::path(o->model)};
     const hmm::ModelSet set = hmm::load_model_set(o->set == "full" ? dir.tied() : dir.monophones());
+    o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
     const app::Utterance said = app::make_utterance(o->speech);
     for (const auto& w : said.warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
 

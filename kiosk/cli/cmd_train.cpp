@@ -37,6 +37,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--silence-states", options->hmm.silence_states,
                   "Emitting states of the SIL model (training on acoustic phone segments)")
       ->capture_default_str()->check(CLI::Range(1, 12));
+  cmd->add_flag("!--no-boundary-corrections", options->boundary_corrections,
+               "Train on the aligner's phones as they are: no word-boundary corrections learned or written");
   cmd->footer("Example: likeness train --data ../shared/data/grid-s1 --out models/grid-s1 --limit 50");
   cmd->callback([options] {
     options->log = [](const std::string& line) { std::fprintf(stderr, "[train] %s\n", line.c_str()); };

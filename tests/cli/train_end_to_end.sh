@@ -18,6 +18,13 @@ grep -q "phone segments at 100 fps" "$work/err1" || fail "not trained on phone s
 ls "$work/work/phones" | grep -c '\.phones$' | grep -qx 12 || fail "expected 12 phone files in WORK/phones"
 grep -qx "fps 100" "$work/model/hmm_tied.txt" || fail "the tied set does not record its 100 fps feature rate"
 ls "$work/model" | grep -q '\.tmp$' && fail "temporary file left in the model folder"
+# Word-boundary corrections learned from the 11 training clips; on those clips they must not make
+# the word boundaries worse (a sign error in the fit would).
+[ -s "$work/model/boundary_corrections.txt" ] || fail "missing boundary_corrections.txt"
+head -1 "$work/model/boundary_corrections.txt" | grep -qx "likeness-boundary-corrections 1" || fail "bad corrections file"
+line=$(grep "boundaries, training clips: word boundaries median" "$work/err1") || fail "no boundary figures: $(grep boundaries "$work/err1")"
+read -r before after < <(echo "$line" | sed -E 's|.*median / p90 ([0-9]+) / [0-9]+ ms -> ([0-9]+) / .*|\1 \2|')
+[ "$after" -le "$before" ] || fail "corrections made the training clips' boundaries worse: $line"
 
 "$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 >"$work/out2" 2>"$work/err2" \
   || fail "second run failed"

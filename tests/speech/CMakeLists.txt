@@ -1,5 +1,6 @@
-add_executable(speech_tests lexicon_test.cpp)
+add_executable(speech_tests lexicon_test.cpp boundary_corrections_test.cpp)
 target_link_libraries(speech_tests PRIVATE avatar_speech GTest::gtest_main likeness_warnings)
+target_compile_definitions(speech_tests PRIVATE ${LIKENESS_TEST_DEFINES})
 likeness_discover_tests(speech_tests LABELS unit cpu)
 
 add_executable(espeak_tests

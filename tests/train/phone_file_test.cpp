@@ -21,8 +21,13 @@ TEST(PhoneFile, RoundTripIsExact) {
   timing.phones = {{"SIL", 0, 0.0, 0.61}, {"B", 0, 0.61, 0.68}, {"IH", 1, 0.68, 0.7300000000000001}, {"SIL", 0, 0.73, 1.0}};
   timing.duration = 3.0;
   const auto path = out_dir() / "round_trip.phones";
-  save_phone_timing(timing, path);
-  const speech::PhoneTiming back = load_phone_timing(path);
+  const std::vector<speech::TimeSpan> words = {{0.61, 0.7300000000000001}};
+  save_phone_file({timing, words}, path);
+  const AlignedPhones loaded = load_phone_file(path);
+  const speech::PhoneTiming& back = loaded.timing;
+  ASSERT_EQ(loaded.words.size(), 1u);
+  EXPECT_EQ(loaded.words[0].start, 0.61);
+  EXPECT_EQ(loaded.words[0].end, 0.7300000000000001);
   ASSERT_EQ(back.phones.size(), timing.phones.size());
   EXPECT_EQ(back.duration, 3.0);
   for (size_t i = 0; i < back.phones.size(); ++i) {
@@ -31,6 +36,15 @@ TEST(PhoneFile, RoundTripIsExact) {
     EXPECT_EQ(back.phones[i].start, timing.phones[i].start);
     EXPECT_EQ(back.phones[i].end, timing.phones[i].end);
   }
+}
+
+// Caches written before the words were stored still load (the phones stage realigns them).
+TEST(PhoneFile, VersionOneLoadsWithoutWords) {
+  const auto path = out_dir() / "version1.phones";
+  write_file_atomically(path, [](std::ostream& o) { o << "likeness-phones 1\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\n"; });
+  const AlignedPhones loaded = load_phone_file(path);
+  EXPECT_EQ(loaded.timing.phones.size(), 2u);
+  EXPECT_TRUE(loaded.words.empty());
 }
 
 TEST(PhoneFile, DamageIsReportedWithTheLine) {
@@ -46,6 +60,11 @@ TEST(PhoneFile, DamageIsReportedWithTheLine) {
       {"likeness-phones 1\nduration 1\nphones 3\nSIL 0 0 0.5\nB 0 0.5 0.6\n", "truncated"},
       {"likeness-phones 1\nduration 1\nphones 1\nSIL 0 0 0.5\nB 0 0.5 0.6\n", "unexpected content"},
       {"likeness-phones 1\n", "duration"},
+      {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\n", "truncated"},
+      {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\nwords 2\n0 1\n", "word count 2 is out of range"},
+      {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 1\n0.7 0.6\n", ":7: word times out of order"},
+      {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 2\n0 0.6\n0.5 1\n", ":8: words overlap"},
+      {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\nwords 0\nextra\n", "after the last word"},
   };
   for (const auto& [text, cause] : cases) {
     write_file_atomically(path, [&](std::ostream& o) { o << text; });

@@ -1,0 +1,90 @@
+#include "avatar/train/boundary_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace likeness::train {
+namespace {
+
+// Interpolated between order statistics, as the eval summary's percentile (eval/metrics.h).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double position = q * double(v.size() - 1);
+  const size_t below = static_cast<size_t>(std::floor(position));
+  const size_t above = std::min(below + 1, v.size() - 1);
+  return v[below] + (position - double(below)) * (v[above] - v[below]);
+}
+
+std::string describe(const char* what, const BoundaryErrors& before, const BoundaryErrors& after) {
+  char line[200];
+  std::snprintf(line, sizeof line, "%s: word boundaries median / p90 %.0f / %.0f ms -> %.0f / %.0f ms (%zu)", what,
+                before.median_ms, before.p90_ms, after.median_ms, after.p90_ms, after.boundaries);
+  return line;
+}
+
+}  // namespace
+
+BoundaryErrors boundary_errors(const std::vector<std::vector<speech::TimeSpan>>& aligned,
+                               const std::vector<std::vector<speech::TimeSpan>>& truth) {
+  std::vector<double> errors;
+  for (size_t c = 0; c < aligned.size() && c < truth.size(); ++c) {
+    if (aligned[c].size() != truth[c].size()) continue;
+    for (size_t k = 0; k < aligned[c].size(); ++k) {
+      errors.push_back(1000.0 * std::abs(aligned[c][k].start - truth[c][k].start));
+      errors.push_back(1000.0 * std::abs(aligned[c][k].end - truth[c][k].end));
+    }
+  }
+  BoundaryErrors out;
+  out.boundaries = errors.size();
+  if (errors.empty()) return out;
+  out.median_ms = quantile(errors, 0.5);
+  out.p90_ms = quantile(errors, 0.9);
+  return out;
+}
+
+std::vector<speech::TimeSpan> spoken_spans(const std::vector<capture::AlignedWord>& words) {
+  std::vector<speech::TimeSpan> out;
+  for (const auto& w : words)
+    if (!w.is_silence()) out.push_back({w.start_seconds(), w.end_seconds()});
+  return out;
+}
+
+speech::BoundaryCorrections correct_boundaries(std::vector<HmmClip>& clips,
+                                               const std::map<std::string, AlignedPhones>& phones,
+                                               const HmmStageOptions& split, const std::filesystem::path& out,
+                                               const std::function<void(const std::string&)>& log) {
+  std::vector<speech::BoundaryExample> examples;
+  std::vector<size_t> with_words;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const auto p = phones.find(clips[i].id);
+    if (p == phones.end() || p->second.words.empty() || !clips[i].phones) continue;
+    with_words.push_back(i);
+    if (!is_dev_clip(split, i)) examples.push_back({p->second.timing, p->second.words, spoken_spans(clips[i].words)});
+  }
+  int skipped = 0;
+  const speech::BoundaryCorrections corrections = speech::BoundaryCorrections::fit(examples, &skipped);
+  corrections.save(out);
+
+  std::vector<std::vector<speech::TimeSpan>> before[2], after[2], truth[2];  // [dev]
+  for (size_t i : with_words) {
+    const AlignedPhones& aligned = phones.at(clips[i].id);
+    speech::PhoneTiming timing = aligned.timing;
+    std::vector<speech::TimeSpan> words = aligned.words;
+    corrections.apply(timing, words);
+    const int dev = is_dev_clip(split, i) ? 1 : 0;
+    before[dev].push_back(aligned.words);
+    after[dev].push_back(words);
+    truth[dev].push_back(spoken_spans(clips[i].words));
+    clips[i].phones = std::move(timing);
+  }
+  log("boundaries: " + std::to_string(corrections.size()) + " corrections from " + std::to_string(examples.size()) +
+      " training clips (" + std::to_string(skipped) + " with another word count left out), " + out.string());
+  log(describe("boundaries, training clips", boundary_errors(before[0], truth[0]), boundary_errors(after[0], truth[0])));
+  if (!truth[1].empty())
+    log(describe("boundaries, dev clips", boundary_errors(before[1], truth[1]), boundary_errors(after[1], truth[1])));
+  return corrections;
+}
+
+}  // namespace likeness::train
