@@ -9,6 +9,7 @@
 
 #include "avatar/capture/grid_corpus.h"
 #include "avatar/common/error.h"
+#include "avatar/speech/boundary_corrections.h"
 #include "avatar/speech/speech_aligner.h"
 #include "avatar/speech/sphinx_transcript.h"
 #include "tests/speech/alignment_checks.h"
@@ -47,6 +48,15 @@ std::vector<capture::AlignedWord> spoken(const std::string& id) {
 
 audio::Audio clip_audio(const std::string& id) { return audio::load_audio(kGrid / "video" / (id + ".mp4")); }
 
+const std::filesystem::path kCorrections =
+    std::filesystem::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/boundary_corrections.txt";
+
+std::vector<TimeSpan> word_spans(const SpeechAlignment& r) {
+  std::vector<TimeSpan> out;
+  for (const auto& w : r.words) out.push_back({w.start, w.end});
+  return out;
+}
+
 class GridAlignment : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -56,27 +66,69 @@ class GridAlignment : public ::testing::Test {
 };
 
 TEST_F(GridAlignment, WordBoundariesMatchTheCorpusAlignment) {
-  std::vector<double> errors;
+  // The committed models' corrections, applied here to the same alignments (the aligner applies
+  // them the same way: WordBoundaryCorrectionsAreAppliedByTheAligner).
+  const BoundaryCorrections corrections = BoundaryCorrections::load(kCorrections);
+  std::vector<double> errors, corrected_errors;
   for (const auto& id : sample(30)) {
     const audio::Audio a = clip_audio(id);
     const auto truth = spoken(id);
     const SpeechAlignment r = aligner().align(a, capture::decode_sentence_text(id));
     test::expect_contract(r, a.duration());
     ASSERT_EQ(r.words.size(), truth.size()) << id;
+    SpeechAlignment c = r;
+    std::vector<TimeSpan> spans = word_spans(c);
+    corrections.apply(c.timing, spans);
     for (size_t k = 0; k < truth.size(); ++k) {
       EXPECT_EQ(r.words[k].word, truth[k].word);
       errors.push_back(std::abs(r.words[k].start - truth[k].start_seconds()));
       errors.push_back(std::abs(r.words[k].end - truth[k].end_seconds()));
+      corrected_errors.push_back(std::abs(spans[k].start - truth[k].start_seconds()));
+      corrected_errors.push_back(std::abs(spans[k].end - truth[k].end_seconds()));
     }
   }
   const double median = test::quantile(errors, 0.5), p90 = test::quantile(errors, 0.9);
+  const double corrected_median = test::quantile(corrected_errors, 0.5);
+  const double corrected_p90 = test::quantile(corrected_errors, 0.9);
   std::cout << "GRID word boundaries: " << errors.size() << ", |error| median " << median * 1000 << " ms, p90 "
-            << p90 * 1000 << " ms, p99 " << test::quantile(errors, 0.99) * 1000 << " ms\n";
-  // Issue #4's targets are median <= 10 ms and p90 <= 30 ms. Measured on these 30 clips: median
-  // 10 ms (met), p90 50 ms (missed; docs/speech-alignment.md). The assertions hold what is
+            << p90 * 1000 << " ms, p99 " << test::quantile(errors, 0.99) * 1000 << " ms; corrected: median "
+            << corrected_median * 1000 << " ms, p90 " << corrected_p90 * 1000 << " ms\n";
+  // Issue #4's targets are median <= 10 ms and p90 <= 30 ms. Measured on these 30 clips as
+  // decoded: median 10 ms, p90 50 ms (docs/speech-alignment.md). The assertions hold what is
   // reached with one 10 ms frame of margin, so a regression fails.
   EXPECT_LE(median, 0.020);
   EXPECT_LE(p90, 0.060);
+  // With the corrections (27 of these 30 clips were among the ones they were fitted on; the dev
+  // split's figures are in docs/speech-alignment.md): no worse anywhere, and the median target.
+  EXPECT_LE(corrected_median, 0.010 + 1e-9);
+  EXPECT_LE(corrected_median, median + 1e-9);
+  EXPECT_LE(corrected_p90, p90 + 1e-9);
+}
+
+// The aligner given the corrections file returns what applying them to its plain result gives.
+TEST_F(GridAlignment, WordBoundaryCorrectionsAreAppliedByTheAligner) {
+  AlignerOptions options;
+  options.boundary_corrections = kCorrections;
+  const SpeechAligner corrected(options);
+  const BoundaryCorrections table = BoundaryCorrections::load(kCorrections);
+  int moved = 0;
+  for (const char* id : {"lbad8p", "swwc5s"}) {  // "lay" and "set": onsets the table moves most
+    const audio::Audio a = clip_audio(id);
+    const SpeechAlignment plain = aligner().align(a, capture::decode_sentence_text(id));
+    const SpeechAlignment with = corrected.align(a, capture::decode_sentence_text(id));
+    test::expect_contract(with, a.duration());
+    PhoneTiming expected = plain.timing;
+    std::vector<TimeSpan> spans = word_spans(plain);
+    moved += table.apply(expected, spans);
+    ASSERT_EQ(with.words.size(), spans.size());
+    for (size_t k = 0; k < spans.size(); ++k) {
+      EXPECT_DOUBLE_EQ(with.words[k].start, spans[k].start) << id << " word " << k;
+      EXPECT_DOUBLE_EQ(with.words[k].end, spans[k].end) << id << " word " << k;
+    }
+    ASSERT_EQ(with.timing.phones.size(), expected.phones.size());
+    for (size_t i = 0; i < expected.phones.size(); ++i) EXPECT_DOUBLE_EQ(with.timing.phones[i].start, expected.phones[i].start);
+  }
+  EXPECT_GE(moved, 4);  // the table did move boundaries of these clips
 }
 
 // The known defect: the first phone of the command word placed at t = 0, before the real leading
