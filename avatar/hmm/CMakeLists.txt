@@ -4,6 +4,7 @@ add_library(avatar_hmm
   model_set.cpp
   deltas.cpp
   flat_start.cpp
+  uniform_alignment.cpp
   network.cpp
   gaussian.cpp
   forward_backward.cpp

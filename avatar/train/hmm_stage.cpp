@@ -12,6 +12,7 @@
 #include "avatar/hmm/questions.h"
 #include "avatar/hmm/tree_lookup.h"
 #include "avatar/hmm/triphones.h"
+#include "avatar/hmm/uniform_alignment.h"
 #include "avatar/hmm/viterbi.h"
 #include "avatar/speech/phone_set.h"
 #include "avatar/train/hmm_segments.h"
@@ -53,16 +54,18 @@ Eigen::MatrixXd hmm_features(const Eigen::MatrixXd& alphas) {
 
 namespace {
 
-// One Baum-Welch pass after another, each logged and kept in the result.
+// One re-estimation pass after another (Baum-Welch, or the fixed uniform state alignment), each
+// logged and kept in the result.
 class PassRunner {
  public:
   PassRunner(HmmStageResult& result, const HmmStageOptions& options, const std::function<void(const std::string&)>& log)
       : result_(result), log_(log) {
     bw_.threads = options.threads;
+    uniform_ = options.uniform_states;
   }
   void operator()(hmm::ModelSet& models, std::span<const hmm::Utterance> data, int passes, const std::string& step) const {
     for (int p = 1; p <= passes; ++p) {
-      const hmm::PassReport r = hmm::reestimate(models, data, bw_);
+      const hmm::PassReport r = uniform_ ? hmm::reestimate_uniform(models, data, bw_.update) : hmm::reestimate(models, data, bw_);
       PassLog entry{step + " " + std::to_string(p) + "/" + std::to_string(passes), r.log_likelihood_per_frame,
                     r.utterances_used, int(r.skipped.size())};
       result_.passes.push_back(entry);
@@ -76,6 +79,7 @@ class PassRunner {
  private:
   HmmStageResult& result_;
   hmm::BaumWelchOptions bw_;
+  bool uniform_ = false;
   const std::function<void(const std::string&)>& log_;
 };
 

@@ -36,10 +36,10 @@ struct HmmClip {
 
 struct HmmStageOptions {
   int monophone_passes = 6, realigned_passes = 2, triphone_passes = 2, tied_passes = 2;
-  // Per video frame (scaled by `upsample` for segmented training); chosen on the dev clips'
-  // log-likelihood (docs/training.md).
-  double tree_min_gain = 50.0;        // log-likelihood units
-  double tree_min_occupancy = 20.0;   // soft frames per leaf
+  // Per video frame (scaled by `upsample` for segmented training); chosen with uniform states on
+  // the dev clips' aperture r (0.886 at 50 / 20, 0.889 here, 0.890 at 12 / 5; docs/training.md).
+  double tree_min_gain = 25.0;        // log-likelihood units
+  double tree_min_occupancy = 10.0;   // soft frames per leaf
   int dev_every = 10;                 // every 10th clip (by id) is held out
   // Segmented training (clips with phones): video frames upsampled by this factor (25 -> 100
   // fps) and this many emitting states per phone and SIL. The tree thresholds above are per
@@ -49,6 +49,10 @@ struct HmmStageOptions {
   int silence_states = 5;  // GRID's leading silence is 0.5-0.9 s, and the lips move in its last part
   // Neighbours per side in the context-dependent names and questions: 1 triphones, 2 quinphones.
   int context_width = 1;
+  // Segmented training: states fixed at equal fractions of each phone segment (true;
+  // hmm/uniform_alignment.h) or aligned by Baum-Welch (false). Uniform: full r 0.876 -> 0.889 on
+  // the dev clips (docs/training.md).
+  bool uniform_states = true;
   int threads = 2;
 };
 

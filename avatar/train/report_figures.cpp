@@ -65,7 +65,7 @@ cv::Mat draw_variance_figure(const Eigen::VectorXd& variances, double total_vari
 
 cv::Mat draw_likelihood_figure(const std::vector<PassLog>& passes, double dev_monophone_ll, double dev_tied_ll) {
   cv::Mat canvas = plot::blank_canvas(900, 460);
-  plot::put_text(canvas, "Log-likelihood per frame of each Baum-Welch pass", {450, 28}, Anchor::kCentre, 0.6);
+  plot::put_text(canvas, "Log-likelihood per frame of each re-estimation pass", {450, 28}, Anchor::kCentre, 0.6);
   // Stages in order of appearance, each with its passes' x positions (1-based pass numbers).
   struct Stage {
     std::string name;
@@ -96,7 +96,7 @@ cv::Mat draw_likelihood_figure(const std::vector<PassLog>& passes, double dev_mo
   plot::Chart chart(canvas, cv::Rect(90, 70, 780, 310), {0.5, double(passes.size()) + 0.5}, y);
   std::vector<double> ticks;
   for (size_t i = 1; i <= passes.size(); ++i) ticks.push_back(double(i));
-  chart.axes("Baum-Welch pass (in training order)", "log-likelihood per frame", 8, 6, ticks);
+  chart.axes("re-estimation pass (in training order)", "log-likelihood per frame", 8, 6, ticks);
   // Stages are named above their passes and dev scores beside their squares: no legend to hide
   // a point behind.
   for (size_t s = 0; s < stages.size(); ++s) {

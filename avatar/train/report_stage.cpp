@@ -143,7 +143,7 @@ ReportResult run_report_stage(const ReportOptions& options, const std::function<
                  "Each mode psi_k on the prototype mesh: arrows at the 68 landmark vertices for alpha_k = twice its "
                  "RMS over the training frames, signed as its mean; each panel's magnification is in its title.");
   c.likelihood = save(draw_likelihood_figure(c.hmm.passes, c.hmm.dev_monophone_ll, c.hmm.dev_tied_ll), "likelihood.png",
-                      "Log-likelihood per frame of the training clips after each Baum-Welch pass, by stage; squares: "
+                      "Log-likelihood per frame of the training clips after each re-estimation pass (Baum-Welch, or the uniform state alignment), by stage; squares: "
                       "the dev clips under the final monophone and tied-state sets.");
   c.alpha = save(draw_alpha_figure(c.clip_id, clip->alphas, options.alpha_modes_shown, c.clip.words, c.clip.phones),
                  "alpha.png",

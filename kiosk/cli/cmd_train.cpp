@@ -37,6 +37,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--silence-states", options->hmm.silence_states,
                   "Emitting states of the SIL model (training on acoustic phone segments)")
       ->capture_default_str()->check(CLI::Range(1, 12));
+  cmd->add_option("--state-alignment", options->state_alignment,
+                  "Segmented training: each phone's states at equal fractions of its segment (uniform) or aligned by Baum-Welch")
+      ->capture_default_str()->check(CLI::IsMember({"uniform", "baum-welch"}));
   cmd->add_flag("!--no-boundary-corrections", options->boundary_corrections,
                "Train on the aligner's phones as they are: no word-boundary corrections learned or written");
   cmd->footer("Example: likeness train --data ../shared/data/grid-s1 --out models/grid-s1 --limit 50");
@@ -54,6 +57,7 @@ void add_train_command(CLI::App& app) {
         std::fprintf(stderr, "[%s] %zu/%zu\n", stage.c_str(), done, total);
       }
     };
+    options->hmm.uniform_states = options->state_alignment == "uniform";
     const train::TrainReport report = train::run_training(*options);
     std::printf("trained: %zu clips listed, %zu tracked, %zu dropped, %zu failed\n", report.clips_listed,
                 report.tracked, report.dropped, report.failed);

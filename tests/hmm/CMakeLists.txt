@@ -2,6 +2,7 @@
 # clustering, backoff for every CMU phone, the model file and its corrupt cases.
 add_executable(avatar_hmm_tests
   baum_welch_test.cpp
+  uniform_alignment_test.cpp
   forward_backward_test.cpp
   viterbi_test.cpp
   deltas_test.cpp
