@@ -16,7 +16,6 @@ constexpr const char* kMagic = "likeness-boundary-corrections";
 constexpr int kVersion = 1;
 constexpr const char* kAny = "*";
 constexpr double kSameTime = 1e-6;  // word edges are copies of phone times
-constexpr double kMaxShiftMs = 500.0;  // a larger entry is a damaged file, not a convention
 
 constexpr BoundaryKind kKinds[] = {BoundaryKind::kOnset, BoundaryKind::kOffset, BoundaryKind::kPauseIn,
                                    BoundaryKind::kPauseOut, BoundaryKind::kJunction};
@@ -84,7 +83,14 @@ BoundaryCorrections BoundaryCorrections::fit(const std::vector<BoundaryExample>&
       ++left_out;
       continue;
     }
-    for (const WordBoundary& b : word_boundaries(e.timing, e.words)) {
+    std::vector<WordBoundary> boundaries;
+    try {
+      boundaries = word_boundaries(e.timing, e.words);
+    } catch (const Error&) {
+      ++left_out;
+      continue;
+    }
+    for (const WordBoundary& b : boundaries) {
       double truth = 0.0;
       if (b.starts_word >= 0 && b.ends_word >= 0)
         truth = 0.5 * (e.truth[b.starts_word].start + e.truth[b.ends_word].end);
@@ -100,9 +106,11 @@ BoundaryCorrections BoundaryCorrections::fit(const std::vector<BoundaryExample>&
   }
   if (skipped) *skipped = left_out;
   BoundaryCorrections out;
-  for (auto& [key, values] : offsets)
-    if (static_cast<int>(values.size()) >= kMinCount)
-      out.table_[key] = {median(values), static_cast<int>(values.size())};
+  for (auto& [key, values] : offsets) {
+    if (static_cast<int>(values.size()) < kMinCount) continue;
+    const double shift = median(values);
+    if (std::abs(shift) <= kMaxShift) out.table_[key] = {shift, static_cast<int>(values.size())};
+  }
   return out;
 }
 
@@ -121,10 +129,12 @@ int BoundaryCorrections::apply(PhoneTiming& timing, std::vector<TimeSpan>& words
   for (const WordBoundary& b : word_boundaries(timing, words)) {
     TimedPhone& before = timing.phones[b.phone - 1];
     TimedPhone& after = timing.phones[b.phone];
-    const double low = before.start + kMinPhone, high = after.end - kMinPhone;
-    if (low > high) continue;  // both phones already at their shortest
-    const double t = std::clamp(b.time + shift(b.kind, before.phone, after.phone), low, high);
-    if (std::abs(t - b.time) < 1e-9) continue;
+    const auto shortest = [](const TimedPhone& p) { return p.phone == kSilence ? kMinSilence : kMinPhone; };
+    const double low = before.start + shortest(before), high = after.end - shortest(after);
+    const double wanted = shift(b.kind, before.phone, after.phone);
+    if (wanted == 0.0 || low > high) continue;  // nothing to do, or both neighbours at their shortest
+    const double t = std::clamp(b.time + wanted, low, high);
+    if ((t - b.time) * wanted <= 0.0) continue;  // the clamp would move it the other way, or not at all
     before.end = after.start = t;
     if (b.starts_word >= 0) words[b.starts_word].start = t;
     if (b.ends_word >= 0) words[b.ends_word].end = t;
@@ -147,6 +157,9 @@ void BoundaryCorrections::save(const std::filesystem::path& path) const {
 }
 
 BoundaryCorrections BoundaryCorrections::load(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw Error("boundary corrections '" + path.string() + "' is not a file");
   WordLineReader r(read_file(path), path.string());
   const auto& head = r.line("");
   if (head[0] != kMagic) r.fail("not a boundary-corrections file (bad magic '" + head[0] + "')");
@@ -168,7 +181,7 @@ BoundaryCorrections BoundaryCorrections::load(const std::filesystem::path& path)
     phone_or_any(w[1]);
     phone_or_any(w[2]);
     const double shift_ms = r.real(3, "shift");
-    if (std::abs(shift_ms) > kMaxShiftMs) r.fail("a shift of " + w[3] + " ms is beyond +-500 ms");
+    if (std::abs(shift_ms) > 1000.0 * kMaxShift) r.fail("a shift of " + w[3] + " ms is beyond +-500 ms");
     const int n = static_cast<int>(r.integer(4, 1, 100000000, "count"));
     if (!out.table_.emplace(Key{*kind, w[1], w[2]}, Entry{shift_ms / 1000.0, n}).second)
       r.fail("a second entry for " + w[0] + " " + w[1] + " " + w[2]);

@@ -5,7 +5,7 @@
 // pause ends 20 ms early, a stop's closure is counted to the word before...). The table holds the
 // median offset per boundary kind and phone pair, learned from the training clips' aligned words
 // against their align files; applying it moves each word boundary of an alignment by its entry.
-// Measured on the dev clips (docs/speech-alignment.md): word boundaries median / p90 20 / 50 ms
+// Measured on the dev clips (docs/speech-alignment.md): word boundaries median / p90 20 / 60 ms
 // before, 10 / 40 after.
 //
 // The file: "likeness-boundary-corrections 1", "entries N", then N lines
@@ -56,17 +56,25 @@ class BoundaryCorrections {
   // the phone on the word's side, then to the kind alone.
   static constexpr int kMinCount = 3;
   // A moved boundary leaves each phone next to it at least 3 aligner frames, as PocketSphinx's
-  // 3-state phones do (and the HMM stage's 3-state phones need 3 frames at 100 fps).
+  // 3-state phones do (and the HMM stage's 3-state phones need 3 frames at 100 fps), and SIL 6
+  // (the HMM stage's 5-state SIL, plus a frame for boundaries that fall between frames).
   static constexpr double kMinPhone = 0.030;
+  static constexpr double kMinSilence = 0.060;
+  // A larger median offset is left out of the table (and refused by load()): a damaged
+  // reference, not a convention.
+  static constexpr double kMaxShift = 0.500;
 
   BoundaryCorrections() = default;
-  // Examples whose word count differs from the truth's are skipped (counted in `skipped`).
+  // Examples whose word count differs from the truth's, or whose words are not on phone
+  // boundaries, are skipped (counted in `skipped`).
   static BoundaryCorrections fit(const std::vector<BoundaryExample>& examples, int* skipped = nullptr);
 
   // The shift (seconds, + later) for a boundary between `left` and `right`; 0 when no entry applies.
   double shift(BoundaryKind kind, const std::string& left, const std::string& right) const;
-  // Moves every word boundary of `timing` and `words` by its shift (clamped so the phones on
-  // either side keep kMinPhone); the contract holds afterwards. Returns how many moved.
+  // Moves every word boundary of `timing` and `words` by its shift, clamped so the phones on
+  // either side keep kMinPhone (kMinSilence for SIL); a boundary the clamp would move against
+  // its shift (a neighbour already short) stays. The contract holds afterwards. Returns how many
+  // moved.
   int apply(PhoneTiming& timing, std::vector<TimeSpan>& words) const;
 
   bool empty() const { return table_.empty(); }

@@ -3,7 +3,8 @@
 // (speech/boundary_corrections.h) learned from the training clips' aligned words against their
 // align files, written to the model folder, and applied to every clip's phones so that the HMMs
 // learn the mouth at the boundaries synthesis will later use. The dev clips (is_dev_clip) are
-// not used for the fit; their boundary errors before and after are logged.
+// not used for the fit; their boundary errors before and after are logged. The pipeline writes
+// the table after the HMMs.
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -29,11 +30,12 @@ BoundaryErrors boundary_errors(const std::vector<std::vector<speech::TimeSpan>>&
 // The spoken words' spans of an align file.
 std::vector<speech::TimeSpan> spoken_spans(const std::vector<capture::AlignedWord>& words);
 
-// Fits on the training split of `clips` (those with phones and words), saves to `out`, replaces
-// each clip's phones by the corrected ones. Returns the table.
+// Fits on the training split of `clips` (those with phones and words) and replaces each clip's
+// phones by the corrected ones; returns the table for the caller to save with the HMMs. Clips
+// whose cache has no words (version 1) keep their phones, and are counted in the log.
 speech::BoundaryCorrections correct_boundaries(std::vector<HmmClip>& clips,
                                                const std::map<std::string, AlignedPhones>& phones,
-                                               const HmmStageOptions& split, const std::filesystem::path& out,
+                                               const HmmStageOptions& split,
                                                const std::function<void(const std::string&)>& log);
 
 }  // namespace likeness::train

@@ -15,6 +15,7 @@ struct ModelDir {
   std::filesystem::path boundary_corrections() const { return dir / "boundary_corrections.txt"; }
   // That file where the folder has one (models trained before it existed have none), else empty.
   std::filesystem::path boundary_corrections_if_any() const {
+    // A folder of that name is passed on too, so that loading it names the problem.
     return std::filesystem::exists(boundary_corrections()) ? boundary_corrections() : std::filesystem::path();
   }
 };

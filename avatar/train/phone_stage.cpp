@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -92,6 +93,13 @@ AlignedPhones load_phone_file(const fs::path& path) {
       const speech::TimeSpan w{r.real(0, "start"), r.real(1, "end")};
       if (!(w.end > w.start) || w.start < 0.0) r.fail("word times out of order");
       if (!aligned.words.empty() && w.start < aligned.words.back().end - 1e-6) r.fail("words overlap");
+      // The aligner's words start and end on phone boundaries (the boundary corrections rely on it).
+      const auto on_boundary = [&](double t, bool may_be_last_end) {
+        for (const auto& p : timing.phones)
+          if (std::abs(p.start - t) < 1e-6) return true;
+        return may_be_last_end && std::abs(timing.phones.back().end - t) < 1e-6;
+      };
+      if (!on_boundary(w.start, false) || !on_boundary(w.end, true)) r.fail("a word edge is not a phone boundary");
       aligned.words.push_back(w);
     }
   }

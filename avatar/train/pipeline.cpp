@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "avatar/capture/dataset_tracker.h"
@@ -175,8 +176,12 @@ TrainReport run_training(const TrainOptions& options) {
     for (const auto& [id, timing] : phones) hmm_inputs.push_back(phones_dir / (id + ".phones"));
     const fs::path corrections_path = ModelDir{options.model_dir}.boundary_corrections();
     std::vector<fs::path> hmm_outputs{mono_path, tied_path, work / "hmm_log.txt"};
-    if (options.boundary_corrections) hmm_outputs.push_back(corrections_path);
-    const bool up_to_date = fresh(hmm_outputs, hmm_inputs);
+    // Corrections are learned only from clips with phones; a table beside HMMs trained without it
+    // would be applied to them by say/synth/eval, so it goes (and the HMMs are retrained).
+    const bool correcting = options.boundary_corrections && !phones.empty();
+    if (correcting) hmm_outputs.push_back(corrections_path);
+    const bool stale_table = !correcting && fs::exists(corrections_path);
+    const bool up_to_date = !stale_table && fresh(hmm_outputs, hmm_inputs);
     if (up_to_date) {
       options.log("hmm: outputs are up to date, skipped");
       report.skipped_stages.push_back("hmm");
@@ -194,8 +199,12 @@ TrainReport run_training(const TrainOptions& options) {
         if (const auto p = phones.find(a.id); p != phones.end()) clip.phones = p->second.timing;
         clips.push_back(std::move(clip));
       }
-      if (options.boundary_corrections && !phones.empty())
-        correct_boundaries(clips, phones, options.hmm, corrections_path, options.log);
+      if (stale_table) {
+        fs::remove(corrections_path);
+        options.log("hmm: removed " + corrections_path.string() + " (these HMMs are trained without boundary corrections)");
+      }
+      std::optional<speech::BoundaryCorrections> corrections;
+      if (correcting) corrections = correct_boundaries(clips, phones, options.hmm, options.log);
       const speech::Lexicon lexicon =
           speech::Lexicon::load(speech::Lexicon::default_path(), {vocabulary.begin(), vocabulary.end()});
       HmmStageOptions hmm_options = options.hmm;
@@ -203,6 +212,11 @@ TrainReport run_training(const TrainOptions& options) {
       const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
       hmm::save_model_set(hmm.monophones, mono_path);
       hmm::save_model_set(hmm.tied, tied_path);
+      // After the HMMs: an interrupted run never leaves a new table beside old models.
+      if (corrections) {
+        corrections->save(corrections_path);
+        options.log("boundaries: " + corrections_path.string());
+      }
       save_hmm_log(make_hmm_log(hmm), work / "hmm_log.txt");
       report.dev_monophone_ll = hmm.dev_monophone_ll;
       report.dev_tied_ll = hmm.dev_tied_ll;

@@ -121,11 +121,18 @@ ReportResult run_report_stage(const ReportOptions& options, const std::function<
   const std::vector<std::string> spoken = capture::spoken_words(words);
   c.clip_words = join_words(spoken);
   const speech::Lexicon lexicon = speech::Lexicon::load(speech::Lexicon::default_path(), spoken);
-  // Segmented training: the phones it trained on, from the phones stage's file. Otherwise (the
-  // embedded fallback) what the monophones make of the clip.
+  // Segmented training: the phones it trained on, from the phones stage's file with the model
+  // folder's boundary corrections applied as the hmm stage applied them. Otherwise (the embedded
+  // fallback) what the monophones make of the clip.
   const fs::path phones_path = options.work_dir / "phones" / (clip->id + ".phones");
-  c.clip = fs::exists(phones_path) ? acoustic_segmentation(load_phone_timing(phones_path), words)
-                                   : segment_clip(monophones, clip->alphas, words, lexicon);
+  if (fs::exists(phones_path)) {
+    AlignedPhones aligned = load_phone_file(phones_path);
+    if (const fs::path table = ModelDir{model}.boundary_corrections_if_any(); !table.empty() && !aligned.words.empty())
+      speech::BoundaryCorrections::load(table).apply(aligned.timing, aligned.words);
+    c.clip = acoustic_segmentation(aligned.timing, words);
+  } else {
+    c.clip = segment_clip(monophones, clip->alphas, words, lexicon);
+  }
 
   const fs::path figure_dir = model / "report";
   ReportResult result;

@@ -17,7 +17,7 @@ namespace {
 using namespace likeness;
 
 constexpr const char* kKioskSentence = "Welcome to the museum. The exhibition on the second floor opens at ten o'clock.";
-// A GRID sentence, as `likeness eval` times the text path (about 1.7 s of speech).
+// A GRID sentence, as `likeness eval` times the text path (1.91 s of speech).
 constexpr const char* kGridSentence = "place green by d seven soon";
 
 const speech::PhoneTiming& sentence_timing(const char* text) {

@@ -33,6 +33,16 @@ grep -q "phones: 12 clips aligned (12 from the cache), 0 failed" "$work/err2" ||
 grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
 grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
 
+# Without corrections the table must go (say/synth/eval would apply it to HMMs that never saw it)
+# and the HMMs be retrained; with them again it comes back.
+"$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm --no-boundary-corrections \
+  >"$work/out5" 2>"$work/err5" || fail "run without corrections failed: $(tail -3 "$work/err5")"
+[ -e "$work/model/boundary_corrections.txt" ] && fail "boundary_corrections.txt left beside HMMs trained without it"
+grep -q "hmm: outputs are up to date" "$work/err5" && fail "HMMs not retrained without the corrections"
+"$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm \
+  >"$work/out6" 2>"$work/err6" || fail "run with corrections again failed"
+[ -s "$work/model/boundary_corrections.txt" ] || fail "boundary_corrections.txt not written again"
+
 # Bad inputs: a text file posing as a video, an align file with a bad line, an unpaired video.
 bad=$work/bad; mkdir -p "$bad/video" "$bad/align"
 for id in bbaf2n bbaf3s bbaf4p bbaf5a; do

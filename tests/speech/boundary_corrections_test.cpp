@@ -134,6 +134,55 @@ TEST(BoundaryCorrections, AShiftPastANeighbourIsClampedToItsShortestPhone) {
   EXPECT_NEAR(t.phones[4].end - t.phones[4].start, BoundaryCorrections::kMinPhone, 1e-12);
 }
 
+TEST(BoundaryCorrections, AnOffsetBeyondHalfASecondIsNotLearned) {
+  auto examples = planted_examples(6);
+  for (auto& e : examples) e.truth[0].start = e.words[0].start - 0.6;  // every onset 600 ms off
+  const BoundaryCorrections c = BoundaryCorrections::fit(examples);
+  EXPECT_EQ(c.shift(BoundaryKind::kOnset, "SIL", "B"), 0.0);  // no entry at any level
+  EXPECT_NEAR(c.shift(BoundaryKind::kJunction, "N", "B"), 0.020, 1e-12);  // the rest is learned
+  // What fit writes, load reads.
+  const auto path = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "speech" / "far.corrections";
+  std::filesystem::create_directories(path.parent_path());
+  c.save(path);
+  EXPECT_EQ(BoundaryCorrections::load(path).size(), c.size());
+}
+
+BoundaryCorrections table_of(const std::string& name, const std::string& lines) {
+  const auto path = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "speech" / name;
+  std::filesystem::create_directories(path.parent_path());
+  write_file_atomically(path, [&](std::ostream& o) { o << "likeness-boundary-corrections 1\n" << lines; });
+  return BoundaryCorrections::load(path);
+}
+
+TEST(BoundaryCorrections, SilenceKeepsSixFramesAndAShortNeighbourIsNotPushedBack) {
+  // The onset moved 470 ms earlier: the leading SIL keeps kMinSilence.
+  const BoundaryCorrections early = table_of("early.corrections", "entries 1\nonset * * -470 5\n");
+  PhoneTiming t = planted_timing();
+  std::vector<TimeSpan> words = kPlantedWords;
+  EXPECT_EQ(early.apply(t, words), 1);
+  EXPECT_NEAR(words[0].start, BoundaryCorrections::kMinSilence, 1e-12);
+  expect_contract(t);
+  // A first phone already shorter than kMinPhone: moving the onset later would have to be
+  // clamped back before where it is; it stays.
+  const BoundaryCorrections later = table_of("later.corrections", "entries 1\nonset * * 20 5\n");
+  PhoneTiming short_b = planted_timing();
+  short_b.phones[1].end = short_b.phones[2].start = 0.52;
+  std::vector<TimeSpan> short_words = kPlantedWords;
+  EXPECT_EQ(later.apply(short_b, short_words), 0);
+  EXPECT_EQ(short_words[0].start, 0.5);
+}
+
+TEST(BoundaryCorrections, AFolderIsNotAFile) {
+  const auto dir = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "speech" / "folder.corrections";
+  std::filesystem::create_directories(dir);
+  try {
+    BoundaryCorrections::load(dir);
+    ADD_FAILURE() << "a folder loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BoundaryCorrections, FileRoundTripAndDamage) {
   const auto dir = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "speech";
   std::filesystem::create_directories(dir);

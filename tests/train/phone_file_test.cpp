@@ -63,8 +63,10 @@ TEST(PhoneFile, DamageIsReportedWithTheLine) {
       {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\n", "truncated"},
       {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\nwords 2\n0 1\n", "word count 2 is out of range"},
       {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 1\n0.7 0.6\n", ":7: word times out of order"},
-      {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 2\n0 0.6\n0.5 1\n", ":8: words overlap"},
+      {"likeness-phones 2\nduration 1\nphones 3\nSIL 0 0 0.5\nB 0 0.5 0.7\nAA 1 0.7 1\nwords 2\n0.5 1\n0.7 1\n", ":9: words overlap"},
       {"likeness-phones 2\nduration 1\nphones 1\nSIL 0 0 1\nwords 0\nextra\n", "after the last word"},
+      {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 1\n0.505 1\n", ":7: a word edge is not a phone boundary"},
+      {"likeness-phones 2\nduration 1\nphones 2\nSIL 0 0 0.5\nB 0 0.5 1\nwords 1\n0.5 1.2\n", ":7: a word edge is not a phone boundary"},
   };
   for (const auto& [text, cause] : cases) {
     write_file_atomically(path, [&](std::ostream& o) { o << text; });
