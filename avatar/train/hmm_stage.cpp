@@ -58,10 +58,12 @@ namespace {
 // logged and kept in the result.
 class PassRunner {
  public:
-  PassRunner(HmmStageResult& result, const HmmStageOptions& options, const std::function<void(const std::string&)>& log)
+  // `uniform`: the fixed uniform state alignment, for one-model utterances (phone segments) only.
+  PassRunner(HmmStageResult& result, const HmmStageOptions& options, bool uniform,
+             const std::function<void(const std::string&)>& log)
       : result_(result), log_(log) {
     bw_.threads = options.threads;
-    uniform_ = options.uniform_states;
+    uniform_ = uniform;
   }
   void operator()(hmm::ModelSet& models, std::span<const hmm::Utterance> data, int passes, const std::string& step) const {
     for (int p = 1; p <= passes; ++p) {
@@ -170,7 +172,7 @@ HmmStageResult run_segmented(const std::vector<HmmClip>& clips, const HmmStageOp
       std::to_string(result.dev_clips) + " dev clips (" + std::to_string(train_mono.size()) + " phone segments at " +
       std::to_string(int(fps)) + " fps), " + std::to_string(result.clips_without_phones) +
       " clips without phone times left out, " + std::to_string(set.dim) + " dimensions");
-  const PassRunner run(result, options, log);
+  const PassRunner run(result, options, options.uniform_states, log);
   run(set, train_mono, options.monophone_passes + options.realigned_passes, "monophone");
   train_tied_states(result, train_tri, dev_mono, dev_tri, double(options.upsample), options, run, log);
   return result;
@@ -221,7 +223,8 @@ HmmStageResult run_hmm_stage(const std::vector<HmmClip>& clips, const speech::Le
   hmm::flat_start(set, train);
   log("hmm: " + std::to_string(units.size()) + " monophones, " + std::to_string(train.size()) + " training / " +
       std::to_string(dev.size()) + " dev utterances, " + std::to_string(set.dim) + " dimensions");
-  const PassRunner run(result, options, log);
+  // Whole utterances of many models: Baum-Welch whatever uniform_states says.
+  const PassRunner run(result, options, false, log);
   run(set, train, options.monophone_passes, "monophone");
 
   // Forced alignment picks each utterance's pronunciations (with or without SIL after a word).

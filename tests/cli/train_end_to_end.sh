@@ -43,6 +43,15 @@ grep -q "hmm: outputs are up to date" "$work/err5" && fail "HMMs not retrained w
   >"$work/out6" 2>"$work/err6" || fail "run with corrections again failed"
 [ -s "$work/model/boundary_corrections.txt" ] || fail "boundary_corrections.txt not written again"
 
+# Without audio alignments (no phones folder) the HMMs fall back to embedded re-estimation on the
+# video alone, whatever the state alignment option says, and no boundary table is written.
+mkdir -p "$work/video_only"; cp "$work/work/alphas.txt" "$work/video_only/"
+"$likeness" train --data "$data" --out "$work/model_video_only" --work "$work/video_only" --limit 12 --stages hmm \
+  >"$work/out7" 2>"$work/err7" || fail "video-only HMM training failed: $(tail -3 "$work/err7")"
+grep -q "hmm: .* monophones, .* dev utterances" "$work/err7" || fail "not the embedded fallback: $(grep 'hmm:' "$work/err7" | head -3)"
+[ -s "$work/model_video_only/hmm_tied.txt" ] || fail "video-only training wrote no tied set"
+[ -e "$work/model_video_only/boundary_corrections.txt" ] && fail "a boundary table without any phones"
+
 # Bad inputs: a text file posing as a video, an align file with a bad line, an unpaired video.
 bad=$work/bad; mkdir -p "$bad/video" "$bad/align"
 for id in bbaf2n bbaf3s bbaf4p bbaf5a; do
