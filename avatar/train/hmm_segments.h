@@ -1,8 +1,9 @@
 #pragma once
 // The HMM stage's training data when phone times are known from the audio (phone_stage.h): each
 // phone of a clip becomes its own training utterance, the video frames inside its acoustic
-// segment, so Baum-Welch learns the states within the phone (HTK's HRest does the same after
-// HInit) instead of moving phone boundaries to wherever the video alone fits best.
+// segment, so the states are learned within the phone (by default at fixed equal fractions of
+// it, hmm/uniform_alignment.h, as HTK's HInit starts; or by Baum-Welch, as HRest goes on) instead
+// of moving phone boundaries to wherever the video alone fits best.
 //
 // The frames are first upsampled from the video's 25 fps to 100 fps: GRID's phones are often
 // 40-80 ms (1-2 video frames), too short for a 3-state model at 25 fps, and a 40 ms grid cannot

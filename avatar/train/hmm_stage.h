@@ -50,8 +50,8 @@ struct HmmStageOptions {
   // Neighbours per side in the context-dependent names and questions: 1 triphones, 2 quinphones.
   int context_width = 1;
   // Segmented training: states fixed at equal fractions of each phone segment (true;
-  // hmm/uniform_alignment.h) or aligned by Baum-Welch (false). Uniform: full r 0.876 -> 0.889 on
-  // the dev clips (docs/training.md).
+  // hmm/uniform_alignment.h) or aligned by Baum-Welch (false). Uniform: full r 0.875 -> 0.889 on
+  // the dev clips (docs/training.md). The embedded fallback (no phones) is always Baum-Welch.
   bool uniform_states = true;
   int threads = 2;
 };

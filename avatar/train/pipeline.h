@@ -32,7 +32,6 @@ struct TrainOptions {
   // Learn word-boundary corrections for the aligner from the training clips' align files
   // (speech/boundary_corrections.h) and train the HMMs on the corrected phones.
   bool boundary_corrections = true;
-  std::string state_alignment = "uniform";  // the CLI's spelling of hmm.uniform_states
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };

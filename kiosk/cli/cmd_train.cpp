@@ -9,6 +9,7 @@ namespace likeness::cli {
 
 void add_train_command(CLI::App& app) {
   auto options = std::make_shared<train::TrainOptions>();
+  auto state_alignment = std::make_shared<std::string>("uniform");  // -> options->hmm.uniform_states
   auto* cmd = app.add_subcommand("train", "Learn the motion model from motion-capture clips (GRID layout)");
   cmd->add_option("--data", options->data_dir, "Folder with video/<id>.mp4 and align/<id>.align")
       ->required()->check(CLI::ExistingDirectory);
@@ -37,13 +38,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--silence-states", options->hmm.silence_states,
                   "Emitting states of the SIL model (training on acoustic phone segments)")
       ->capture_default_str()->check(CLI::Range(1, 12));
-  cmd->add_option("--state-alignment", options->state_alignment,
+  cmd->add_option("--state-alignment", *state_alignment,
                   "Segmented training: each phone's states at equal fractions of its segment (uniform) or aligned by Baum-Welch")
       ->capture_default_str()->check(CLI::IsMember({"uniform", "baum-welch"}));
   cmd->add_flag("!--no-boundary-corrections", options->boundary_corrections,
                "Train on the aligner's phones as they are: no word-boundary corrections learned or written");
   cmd->footer("Example: likeness train --data ../shared/data/grid-s1 --out models/grid-s1 --limit 50");
-  cmd->callback([options] {
+  cmd->callback([options, state_alignment] {
     options->log = [](const std::string& line) { std::fprintf(stderr, "[train] %s\n", line.c_str()); };
     const bool tty = ::isatty(2);
     options->progress = [tty](const std::string& stage, size_t done, size_t total) {
@@ -57,7 +58,7 @@ void add_train_command(CLI::App& app) {
         std::fprintf(stderr, "[%s] %zu/%zu\n", stage.c_str(), done, total);
       }
     };
-    options->hmm.uniform_states = options->state_alignment == "uniform";
+    options->hmm.uniform_states = *state_alignment == "uniform";
     const train::TrainReport report = train::run_training(*options);
     std::printf("trained: %zu clips listed, %zu tracked, %zu dropped, %zu failed\n", report.clips_listed,
                 report.tracked, report.dropped, report.failed);

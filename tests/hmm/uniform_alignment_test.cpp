@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "avatar/common/error.h"
+#include "avatar/hmm/durations.h"
 #include "avatar/hmm/uniform_alignment.h"
 
 namespace likeness::hmm {
@@ -52,7 +53,13 @@ TEST(UniformAlignment, FramesAreSplitAtEqualFractionsOfTheSegment) {
   EXPECT_DOUBLE_EQ(set.states[h.states[0]].mean[0], 1.0);
   EXPECT_DOUBLE_EQ(set.states[h.states[1]].mean[0], 10.0);
   EXPECT_DOUBLE_EQ(set.states[h.states[2]].mean[0], 21.0);
-  EXPECT_NEAR(set.transitions[h.transition](2, 2), 2.0 / 3.0, 1e-12);  // 3 frames: 2 self-loops, 1 exit
+  // One self-loop for the three states, from the pooled counts: 7 frames, 3 exits -> 4 / 7, so
+  // that equation 2 splits a phone evenly, as it was trained (per-state counts would give
+  // 1/2, 2/3, 1/2 here).
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_NEAR(set.transitions[h.transition](i, i), 4.0 / 7.0, 1e-12) << i;
+    EXPECT_NEAR(set.transitions[h.transition](i, i + 1), 3.0 / 7.0, 1e-12) << i;
+  }
   const ModelSet once = set;
   reestimate_uniform(set, data);
   EXPECT_DOUBLE_EQ(set.states[h.states[1]].mean[0], once.states[h.states[1]].mean[0]);
@@ -66,10 +73,27 @@ TEST(UniformAlignment, ShortSegmentsAreSkippedAndOtherShapesRefused) {
   EXPECT_EQ(acc.utterances, 1);
   EXPECT_EQ(acc.occupancy.sum(), 3.0);  // one frame per state
 
+  Utterance wide = segment("wide", {1, 2, 3});
+  wide.observations = Eigen::MatrixXd::Zero(3, 2);  // 2 dimensions for a 1-dimensional set
+  EXPECT_THROW(accumulate_uniform(set, std::vector<Utterance>{wide}), Error);
+  ModelSet skipping = three_state_set();
+  skipping.transitions[skipping.hmm("AA").transition](1, 3) = 0.1;  // a skip arc
+  EXPECT_THROW(accumulate_uniform(skipping, std::vector<Utterance>{segment("ok", {1, 2, 3})}), Error);
+
   Utterance two_models = segment("two", {1, 2, 3, 4, 5, 6});
   two_models.models = {"AA", "AA"};
   EXPECT_THROW(accumulate_uniform(set, std::vector<Utterance>{two_models}), Error);
   EXPECT_THROW(accumulate_uniform(set, std::vector<Utterance>{segment("unknown", {1, 2, 3}, "ZZ")}), Error);
+}
+
+// What synthesis does with the result: equation 2 gives each state the same share of a phone.
+TEST(UniformAlignment, SynthesisSplitsAPhoneEvenlyAfterUniformTraining) {
+  ModelSet set = three_state_set();
+  reestimate_uniform(set, std::vector<Utterance>{segment("a", {0, 9, 10, 20}), segment("b", {0, 2, 9, 10, 11, 20, 22})});
+  const Hmm& h = set.hmm("AA");
+  const std::vector<double> split = state_durations(self_loops(set.transitions[h.transition]), 0.3);
+  ASSERT_EQ(split.size(), 3u);
+  for (double d : split) EXPECT_NEAR(d, 0.1, 1e-12);
 }
 
 }  // namespace
