@@ -74,6 +74,10 @@ Accumulators accumulate_utterances(const ModelSet& set, std::span<const Utteranc
 PassReport reestimate(ModelSet& set, std::span<const Utterance> utterances, const BaumWelchOptions& options) {
   const Accumulators acc = accumulate_utterances(set, utterances, options.threads);
   update_model(set, acc, options.update);
+  return pass_report(acc);
+}
+
+PassReport pass_report(const Accumulators& acc) {
   PassReport report;
   report.total_log_likelihood = acc.log_likelihood;
   report.frames_used = acc.frames;

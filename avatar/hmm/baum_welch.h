@@ -34,6 +34,9 @@ struct PassReport {
 // transcription names an unknown model.
 Accumulators accumulate_utterances(const ModelSet& set, std::span<const Utterance> utterances, int threads);
 
+// A pass's report from its statistics (taken before the update).
+PassReport pass_report(const Accumulators& acc);
+
 // One pass: accumulate, then update the model. Per-state occupancies are kept in the set.
 PassReport reestimate(ModelSet& set, std::span<const Utterance> utterances, const BaumWelchOptions& options = {});
 

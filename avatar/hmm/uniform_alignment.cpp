@@ -88,13 +88,7 @@ PassReport reestimate_uniform(ModelSet& set, std::span<const Utterance> utteranc
   if (update.update_transitions)
     for (size_t k = 0; k < set.transitions.size(); ++k)
       pool_self_loops(set.transitions[k], acc.transition_counts[k], update.min_occupancy);
-  PassReport report;
-  report.total_log_likelihood = acc.log_likelihood;
-  report.frames_used = acc.frames;
-  report.utterances_used = acc.utterances;
-  report.log_likelihood_per_frame = acc.frames > 0 ? acc.log_likelihood / static_cast<double>(acc.frames) : 0.0;
-  report.skipped = acc.skipped;
-  return report;
+  return pass_report(acc);
 }
 
 }  // namespace likeness::hmm
