@@ -2,6 +2,7 @@
 #include "avatar/train/model_dir.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -9,6 +10,7 @@
 #include "avatar/capture/dataset_tracker.h"
 #include "avatar/capture/grid_corpus.h"
 #include "avatar/capture/track_file.h"
+#include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "avatar/mesh/mesh.h"
 #include "avatar/motion/basis_file.h"
@@ -42,6 +44,28 @@ bool fresh(const std::vector<fs::path>& outputs, const std::vector<fs::path>& in
   for (const auto& i : inputs)
     if (fs::exists(i, ec) && fs::last_write_time(i, ec) > oldest_output) return false;
   return true;
+}
+
+// The options the HMMs depend on, as one line kept beside hmm_log.txt: a rerun with other options
+// retrains, one with the same options and inputs skips.
+std::string hmm_settings(const TrainOptions& o) {
+  const HmmStageOptions& h = o.hmm;
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "likeness-hmm-settings 1 states %d silence %d upsample %d context %d uniform %d gain %.17g occupancy %.17g "
+                "dev_every %d passes %d %d %d %d corrections %d\n",
+                h.segment_states, h.silence_states, h.upsample, h.context_width, int(h.uniform_states), h.tree_min_gain,
+                h.tree_min_occupancy, h.dev_every, h.monophone_passes, h.realigned_passes, h.triphone_passes,
+                h.tied_passes, int(o.boundary_corrections));
+  return line;
+}
+
+bool same_settings(const fs::path& path, const std::string& settings) {
+  try {
+    return fs::exists(path) && read_file(path) == settings;
+  } catch (const Error&) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -181,7 +205,9 @@ TrainReport run_training(const TrainOptions& options) {
     const bool correcting = options.boundary_corrections && !phones.empty();
     if (correcting) hmm_outputs.push_back(corrections_path);
     const bool stale_table = !correcting && fs::exists(corrections_path);
-    const bool up_to_date = !stale_table && fresh(hmm_outputs, hmm_inputs);
+    const fs::path settings_path = work / "hmm_settings.txt";
+    const std::string settings = hmm_settings(options);
+    const bool up_to_date = !stale_table && same_settings(settings_path, settings) && fresh(hmm_outputs, hmm_inputs);
     if (up_to_date) {
       options.log("hmm: outputs are up to date, skipped");
       report.skipped_stages.push_back("hmm");
@@ -217,6 +243,7 @@ TrainReport run_training(const TrainOptions& options) {
         corrections->save(corrections_path);
         options.log("boundaries: " + corrections_path.string());
       }
+      write_file_atomically(settings_path, [&](std::ostream& out) { out << settings; });
       save_hmm_log(make_hmm_log(hmm), work / "hmm_log.txt");
       report.dev_monophone_ll = hmm.dev_monophone_ll;
       report.dev_tied_ll = hmm.dev_tied_ll;

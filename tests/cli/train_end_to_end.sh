@@ -33,6 +33,11 @@ grep -q "phones: 12 clips aligned (12 from the cache), 0 failed" "$work/err2" ||
 grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
 grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
 
+# Other HMM options on the same inputs retrain (the stage compares its settings, not only times).
+"$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm --tree-min-gain 30 \
+  >"$work/out4" 2>"$work/err4b" || fail "run with another tree floor failed: $(tail -3 "$work/err4b")"
+grep -q "hmm: outputs are up to date" "$work/err4b" && fail "HMMs not retrained after the tree floor changed"
+
 # Without corrections the table must go (say/synth/eval would apply it to HMMs that never saw it)
 # and the HMMs be retrained; with them again it comes back.
 "$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm --no-boundary-corrections \
