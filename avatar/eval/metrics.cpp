@@ -33,12 +33,6 @@ double shifted_r(std::span<const double> x, std::span<const double> y, int shift
   return cxy / std::sqrt(vx * vy);
 }
 
-std::vector<double> finite_sorted(std::vector<double> values) {
-  std::erase_if(values, [](double v) { return !std::isfinite(v); });
-  std::sort(values.begin(), values.end());
-  return values;
-}
-
 }  // namespace
 
 double mouth_squared_error(const Eigen::Matrix2Xd& predicted, const Eigen::Matrix2Xd& real) {
@@ -80,18 +74,6 @@ std::optional<double> best_lag_frames(std::span<const double> predicted, std::sp
   }
   return lag;
 }
-
-double percentile(std::vector<double> values, double p) {
-  values = finite_sorted(std::move(values));
-  if (values.empty()) return kNaN;
-  const double position = std::clamp(p, 0.0, 100.0) / 100.0 * double(values.size() - 1);
-  const size_t below = size_t(std::floor(position));
-  const size_t above = std::min(below + 1, values.size() - 1);
-  const double t = position - double(below);
-  return values[below] * (1 - t) + values[above] * t;
-}
-
-double median(std::vector<double> values) { return percentile(std::move(values), 50.0); }
 
 std::optional<bool> closure_reached(std::span<const double> predicted, std::span<const double> real, double fps,
                                     Segment segment, double widen, double tolerance) {

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "avatar/common/order_statistics.h"  // median, percentile: the summaries use them
+
 namespace likeness::eval {
 
 // The mouth: outer lips 48-59 and inner lips 60-67 of the iBUG layout.
@@ -37,11 +39,6 @@ double pearson_r(std::span<const double> x, std::span<const double> y);
 // frame is 40 ms at 25 fps; the target is +-10 ms). nullopt when no lag has a defined r.
 std::optional<double> best_lag_frames(std::span<const double> predicted, std::span<const double> real,
                                       int max_lag);
-
-// Median and linear-interpolated percentile (p in [0, 100]) of the finite values; NaN when
-// there are none.
-double median(std::vector<double> values);
-double percentile(std::vector<double> values, double p);
 
 // A phone segment, seconds.
 struct Segment {

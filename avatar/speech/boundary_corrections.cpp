@@ -6,6 +6,7 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/order_statistics.h"
 #include "avatar/common/word_line_reader.h"
 #include "avatar/speech/phone_set.h"
 
@@ -23,12 +24,6 @@ constexpr BoundaryKind kKinds[] = {BoundaryKind::kOnset, BoundaryKind::kOffset, 
 // The phone that belongs to the word whose edge this is: the right one where a word starts after
 // silence, else the left one (a junction keys on the word that ends).
 bool word_on_right(BoundaryKind kind) { return kind == BoundaryKind::kOnset || kind == BoundaryKind::kPauseOut; }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 size_t phone_starting_at(const PhoneTiming& timing, double t, size_t from) {
   for (size_t i = from; i < timing.phones.size(); ++i)

@@ -5,19 +5,10 @@
 #include <cstdio>
 
 #include "avatar/common/error.h"
+#include "avatar/common/order_statistics.h"
 
 namespace likeness::train {
 namespace {
-
-// Interpolated between order statistics, as the eval summary's percentile (eval/metrics.h).
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double position = q * double(v.size() - 1);
-  const size_t below = static_cast<size_t>(std::floor(position));
-  const size_t above = std::min(below + 1, v.size() - 1);
-  return v[below] + (position - double(below)) * (v[above] - v[below]);
-}
 
 std::string describe(const char* what, const BoundaryErrors& before, const BoundaryErrors& after) {
   char line[200];
@@ -41,8 +32,8 @@ BoundaryErrors boundary_errors(const std::vector<std::vector<speech::TimeSpan>>&
   BoundaryErrors out;
   out.boundaries = errors.size();
   if (errors.empty()) return out;
-  out.median_ms = quantile(errors, 0.5);
-  out.p90_ms = quantile(errors, 0.9);
+  out.median_ms = median(errors);  // as the eval summary counts them
+  out.p90_ms = percentile(errors, 90.0);
   return out;
 }
 
