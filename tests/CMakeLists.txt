@@ -51,6 +51,12 @@ add_library(likeness_default_photo_avatar STATIC support/default_photo_avatar.cp
 target_link_libraries(likeness_default_photo_avatar PUBLIC likeness_test_support avatar_photo avatar_capture
                       PRIVATE likeness_warnings)
 
+# The header-only error-expectation helper (support/expect_error.h), shown to fail when it should.
+add_executable(support_tests support/expect_error_test.cpp)
+target_link_libraries(support_tests PRIVATE avatar_common GTest::gtest_main likeness_warnings)
+target_include_directories(support_tests PRIVATE ${PROJECT_SOURCE_DIR})
+likeness_discover_tests(support_tests LABELS unit cpu)
+
 add_subdirectory(engine)
 add_subdirectory(avatar)
 add_subdirectory(render)
