@@ -4,6 +4,7 @@
 #include "avatar/common/error.h"
 #include "avatar/mesh/mesh_ops.h"
 #include "tests/avatar/planted_meshes.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::mesh {
 namespace {
@@ -47,12 +48,7 @@ TEST(BoundaryLoops, BowtieVertexIsRejected) {
   bowtie.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
   bowtie.uvs.resize(5);
   bowtie.triangles = {{0, 1, 2}, {0, 3, 4}};
-  try {
-    boundary_loops(bowtie);
-    FAIL() << "expected likeness::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("vertex 0 is on 4 boundary edges"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(boundary_loops(bowtie), "vertex 0 is on 4 boundary edges");
 }
 
 TEST(BoundaryLoops, EdgeSharedByThreeTrianglesIsRejected) {
@@ -60,12 +56,7 @@ TEST(BoundaryLoops, EdgeSharedByThreeTrianglesIsRejected) {
   fin.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
   fin.uvs.resize(5);
   fin.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  try {
-    boundary_loops(fin);
-    FAIL() << "expected likeness::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("shared by 3 triangles"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(boundary_loops(fin), "shared by 3 triangles");
 }
 
 TEST(CutBridge, RemovesExactlyTheTrianglesInsideAContour) {

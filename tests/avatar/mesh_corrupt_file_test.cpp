@@ -8,6 +8,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "avatar/mesh/mesh.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::mesh {
 namespace {
@@ -38,15 +39,9 @@ class CorruptMeshFile : public ::testing::Test {
   std::string load_error(const std::string& name, const std::string& text) const {
     const fs::path path = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "corrupt_mesh" / name;
     write_file_atomically(path, [&](std::ostream& out) { out << text; });
-    try {
-      load_mesh(path);
-    } catch (const Error& e) {
-      const std::string message = e.what();
-      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << "message must start with the file: " << message;
-      return message;
-    }
-    ADD_FAILURE() << name << " loaded without error";
-    return {};
+    const std::string message = test::error_message([&] { load_mesh(path); }, name);
+    EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << "message must start with the file: " << message;
+    return message;
   }
 
   std::string good_;

@@ -9,6 +9,7 @@
 #include "avatar/common/error.h"
 #include "avatar/mesh/mesh.h"
 #include "tests/avatar/planted_meshes.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::mesh {
 namespace {
@@ -84,44 +85,35 @@ TEST(MeshFormat, SaveThenLoadIsLossless) {
 }
 
 TEST(MeshFormat, ValidateNamesTheCause) {
-  const auto expect_invalid = [](const Mesh& mesh, const std::string& cause) {
-    try {
-      validate_mesh(mesh, "in-memory");
-      ADD_FAILURE() << "expected an error naming: " << cause;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("in-memory: "), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(cause), std::string::npos) << e.what();
-    }
-  };
   EXPECT_NO_THROW(validate_mesh(testing::planted_grid(3), "in-memory"));
 
   Mesh nan_position = testing::planted_grid(3);
   nan_position.positions[4].y = std::numeric_limits<float>::quiet_NaN();
-  expect_invalid(nan_position, "vertex 4: non-finite");
+  EXPECT_ERROR_CONTAINS(validate_mesh(nan_position, "in-memory"), "in-memory: ", "vertex 4: non-finite");
 
   Mesh bad_index = testing::planted_grid(3);
   bad_index.triangles[1][2] = 9;
-  expect_invalid(bad_index, "index 9 out of range");
+  EXPECT_ERROR_CONTAINS(validate_mesh(bad_index, "in-memory"), "in-memory: ", "index 9 out of range");
 
   Mesh degenerate = testing::planted_grid(3);
   degenerate.triangles[0] = {3, 3, 4};
-  expect_invalid(degenerate, "degenerate triangle");
+  EXPECT_ERROR_CONTAINS(validate_mesh(degenerate, "in-memory"), "in-memory: ", "degenerate triangle");
 
   Mesh missing_uv = testing::planted_grid(3);
   missing_uv.uvs.pop_back();
-  expect_invalid(missing_uv, "counts mismatch");
+  EXPECT_ERROR_CONTAINS(validate_mesh(missing_uv, "in-memory"), "in-memory: ", "counts mismatch");
 
   Mesh bad_set = testing::planted_grid(3);
   bad_set.vertex_sets["rim"] = {0, 1, 9};
-  expect_invalid(bad_set, "set index 9 out of range");
+  EXPECT_ERROR_CONTAINS(validate_mesh(bad_set, "in-memory"), "in-memory: ", "set index 9 out of range");
 
   Mesh repeated_in_set = testing::planted_grid(3);
   repeated_in_set.vertex_sets["rim"] = {0, 1, 0};
-  expect_invalid(repeated_in_set, "lists vertex 0 twice");
+  EXPECT_ERROR_CONTAINS(validate_mesh(repeated_in_set, "in-memory"), "in-memory: ", "lists vertex 0 twice");
 
   Mesh two_word_units = testing::planted_grid(3);
   two_word_units.units = "centi metres";
-  expect_invalid(two_word_units, "not one word");
+  EXPECT_ERROR_CONTAINS(validate_mesh(two_word_units, "in-memory"), "in-memory: ", "not one word");
 }
 
 TEST(MeshFormat, SaveRefusesAnInvalidMeshAndKeepsTheOldFile) {
@@ -135,12 +127,7 @@ TEST(MeshFormat, SaveRefusesAnInvalidMeshAndKeepsTheOldFile) {
 }
 
 TEST(MeshFormat, LoadingAMissingFileNamesIt) {
-  try {
-    load_mesh("/nonexistent/dir/face.mesh");
-    FAIL() << "expected likeness::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/face.mesh"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(load_mesh("/nonexistent/dir/face.mesh"), "/nonexistent/dir/face.mesh");
 }
 
 TEST(PrototypeMeshPath, DefaultsToTheSourceTreeAndHonoursTheDataDirOverride) {
