@@ -10,6 +10,7 @@
 #include "calib/calibration_file.h"
 #include "calib/sim_rig.h"
 #include "calib/warp_map.h"
+#include "tests/support/expect_error.h"
 #include "tests/calib/sim_fixture.h"
 
 namespace likeness::calib {
@@ -36,15 +37,7 @@ Calibration planted() {
   return c;
 }
 
-std::string expect_error(const std::string& text) {
-  try {
-    parse_calibration(text, "cal.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted: " << text.substr(0, 200);
-  return "";
-}
+void parse_cal_json(const std::string& text) { parse_calibration(text, "cal.json"); }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
@@ -70,35 +63,24 @@ TEST(CalibrationFile, RoundTripsEveryField) {
 
 TEST(CalibrationFile, DamageIsRefusedWithTheField) {
   const std::string good = format_calibration(planted());
-  EXPECT_NE(expect_error(good.substr(0, good.size() / 2)).find("JSON error"), std::string::npos);
-  EXPECT_NE(expect_error("{\"format\": \"something-else\"}").find("not a likeness calibration"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"version\": 1", "\"version\": 7")).find("version 7"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"index\": 1.52", "\"index\": 0.5")).find("glass.index"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"model\": \"apparent\"", "\"model\": \"wavy\"")).find("glass.model"),
-            std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"width\": 640", "\"width\": -3")).find("projector.width"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"hash\": \"", "\"hash\": \"0")).find("surface.hash"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"fx\": ", "\"fx\": \"x\", \"unused\": ")).find("projector.fx"), std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"rotation\": [", "\"rotation\": [2.0,")).find("projector.rotation"),
-            std::string::npos);
-  EXPECT_NE(expect_error(replace(good, "\"stats\"", "\"statz\"")).find("'stats' is missing"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(parse_cal_json(good.substr(0, good.size() / 2)), "JSON error");
+  EXPECT_ERROR_CONTAINS(parse_cal_json("{\"format\": \"something-else\"}"), "not a likeness calibration");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"version\": 1", "\"version\": 7")), "version 7");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"index\": 1.52", "\"index\": 0.5")), "glass.index");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"model\": \"apparent\"", "\"model\": \"wavy\"")), "glass.model");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"width\": 640", "\"width\": -3")), "projector.width");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"hash\": \"", "\"hash\": \"0")), "surface.hash");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"fx\": ", "\"fx\": \"x\", \"unused\": ")), "projector.fx");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"rotation\": [", "\"rotation\": [2.0,")), "projector.rotation");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"stats\"", "\"statz\"")), "'stats' is missing");
 }
 
 TEST(CalibrationFile, AnotherSurfaceOrResolutionIsRefused) {
   const Calibration c = planted();
   EXPECT_NO_THROW(check_matches(c, c.surface_hash, 640, 400, "cal.json"));
-  try {
-    check_matches(c, "0123456789abcdef", 640, 400, "cal.json");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("not for this surface"), std::string::npos) << e.what();
-  }
-  try {
-    check_matches(c, c.surface_hash, 1280, 800, "cal.json");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("640x400 projector output, not 1280x800"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(check_matches(c, "0123456789abcdef", 640, 400, "cal.json"), "not for this surface");
+  ASSERT_ERROR_CONTAINS(check_matches(c, c.surface_hash, 1280, 800, "cal.json"),
+                        "640x400 projector output, not 1280x800");
   // The surface hash changes with the geometry (a moved vertex) and with the placement.
   Surface moved = test::prototype_surface();
   moved.positions[100].x() += 0.01;

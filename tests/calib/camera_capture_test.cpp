@@ -7,6 +7,7 @@
 
 #include "avatar/common/error.h"
 #include "calib/camera_capture.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -14,12 +15,8 @@ namespace {
 TEST(CameraCapture, MissingCameraIsAClearError) {
   CameraSettings s;
   s.device = "/dev/likeness-no-such-camera";
-  try {
-    CameraCapture camera(s);
-    FAIL() << "opened a camera that does not exist";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no camera at '/dev/likeness-no-such-camera'"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(CameraCapture camera(s), "no camera at '/dev/likeness-no-such-camera'")
+      << "opened a camera that does not exist";
 }
 
 TEST(CameraCapture, CameraThatStopsMidCaptureNamesThePattern) {
@@ -39,12 +36,9 @@ TEST(CameraCapture, CameraThatStopsMidCaptureNamesThePattern) {
   CameraCapture camera(s);
   std::vector<cv::Mat> patterns(6, cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
   int shown = 0;
-  try {
-    camera.capture(patterns, [&](const cv::Mat&) { ++shown; });
-    FAIL() << "capture finished without frames";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("stopped delivering frames at pattern 4 of 6"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(camera.capture(patterns, [&](const cv::Mat&) { ++shown; }),
+                        "stopped delivering frames at pattern 4 of 6")
+      << "capture finished without frames";
   EXPECT_EQ(shown, 4);
 }
 

@@ -4,6 +4,7 @@
 #include "avatar/common/error.h"
 #include "calib/decoder.h"
 #include "calib/gray_code.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -94,21 +95,9 @@ TEST(Decoder, UncertainFinestBitsAreTolerated) {
 TEST(Decoder, ProjectorOffAndOverexposureAreRefused) {
   const GrayCode code(64, 40);
   auto dark = ideal_capture(code, 70, 50, 20, 20);  // nothing changes: projector off
-  EXPECT_THROW(
-      {
-        try { decode_gray_code(dark, code); } catch (const Error& e) {
-          EXPECT_NE(std::string(e.what()).find("projector on"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      Error);
+  EXPECT_ERROR_CONTAINS(decode_gray_code(dark, code), "projector on");
   auto bright = ideal_capture(code, 70, 50, 20, 255);
-  try {
-    decode_gray_code(bright, code);
-    FAIL() << "overexposed capture accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("overexposed"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(decode_gray_code(bright, code), "overexposed") << "overexposed capture accepted";
   auto missing = ideal_capture(code, 70, 50);
   missing.pop_back();
   EXPECT_THROW(decode_gray_code(missing, code), Error);

@@ -12,6 +12,7 @@
 #include "calib/calibration_file.h"
 #include "calib/geometry.h"
 #include "calib/sim_rig.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -169,14 +170,9 @@ TEST(LensDistortion, TheCalibrationFileKeepsIt) {
   // A folding lens in a file is refused naming the field.
   Calibration bent = c;
   bent.projector.intrinsics.distortion = {-1.0, 0, 0, 0, 0};
-  try {
-    parse_calibration(format_calibration(bent), "bent.json");
-    ADD_FAILURE() << "a folding lens was accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bent.json: field 'projector.distortion'"), std::string::npos) << what;
-    EXPECT_NE(what.find("folds"), std::string::npos) << what;
-  }
+  EXPECT_ERROR_CONTAINS(parse_calibration(format_calibration(bent), "bent.json"),
+                        "bent.json: field 'projector.distortion'", "folds")
+      << "a folding lens was accepted";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "calib/manual_solve.h"
 #include "calib/sim_rig.h"
 #include "tests/calib/sim_fixture.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -77,36 +78,27 @@ TEST(ManualSolve, BadLandmarkSetsAreRefusedWithAReason) {
   const auto& s = test::prototype_surface();
   const SimRig rig = make_sim_rig(SimSettings::preset("nominal"), s);
   std::mt19937 rng(5);
-  auto expect_reason = [&](const std::vector<Landmark>& l, const std::string& words, ManualOptions o = {}) {
-    try {
-      solve_manual(s, l, rig.projector.intrinsics, rig.glass, o);
-      ADD_FAILURE() << "accepted, expected: " << words;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-    }
+  const auto solve_clicks = [&](const std::vector<Landmark>& l, ManualOptions o = {}) {
+    solve_manual(s, l, rig.projector.intrinsics, rig.glass, o);
   };
-  expect_reason(clicks(s, rig, {1, 4, 10, 152, 33}, 0.0, rng), "too few points");
+  EXPECT_ERROR_CONTAINS(solve_clicks(clicks(s, rig, {1, 4, 10, 152, 33}, 0.0, rng)), "too few points");
   // Points on one line (a surface edited so that its first 8 vertices are collinear).
   Surface line = s;
   for (uint32_t v = 0; v < 8; ++v) line.positions[v] = Vec3(1.0 * v, 2.0 * v, -50.0 - v);
-  try {
-    std::vector<Landmark> l;
-    for (uint32_t v = 0; v < 8; ++v) l.push_back({v, Vec2(100 + v, 100 + 2 * v)});
-    solve_manual(line, l, rig.projector.intrinsics, rig.glass);
-    ADD_FAILURE() << "collinear accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("collinear"), std::string::npos) << e.what();
-  }
+  std::vector<Landmark> on_line;
+  for (uint32_t v = 0; v < 8; ++v) on_line.push_back({v, Vec2(100 + v, 100 + 2 * v)});
+  EXPECT_ERROR_CONTAINS(solve_manual(line, on_line, rig.projector.intrinsics, rig.glass), "collinear");
   // Midline landmarks (x = 0 plane) with a free focal length: coplanar.
   ManualOptions free;
   free.free_focal = true;
-  expect_reason(clicks(s, rig, {0, 1, 2, 4, 5, 6, 8, 9, 10, 152, 17}, 0.0, rng), "coplanar", free);
+  EXPECT_ERROR_CONTAINS(solve_clicks(clicks(s, rig, {0, 1, 2, 4, 5, 6, 8, 9, 10, 152, 17}, 0.0, rng), free),
+                        "coplanar");
   auto twice = clicks(s, rig, prototype_landmark_vertices(), 0.0, rng);
   twice[3].vertex = twice[2].vertex;
-  expect_reason(twice, "placed twice");
+  EXPECT_ERROR_CONTAINS(solve_clicks(twice), "placed twice");
   auto out_of_range = clicks(s, rig, prototype_landmark_vertices(), 0.0, rng);
   out_of_range[0].vertex = 9999;
-  expect_reason(out_of_range, "out of range");
+  EXPECT_ERROR_CONTAINS(solve_clicks(out_of_range), "out of range");
 }
 
 TEST(ManualSolve, SessionEditsResolveAndUndo) {

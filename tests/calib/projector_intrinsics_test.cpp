@@ -21,6 +21,7 @@
 #include "calib/projector_intrinsics.h"
 #include "tests/calib/bench_fixture.h"
 #include "tests/calib/sim_fixture.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -143,23 +144,17 @@ TEST(ProjectorIntrinsics, RecoveredIntrinsicsServeTheManualSolve) {
 TEST(ProjectorIntrinsics, TooFewPosesAreRefused) {
   const Intrinsics t = true_projector();
   const std::vector<BoardCorners> two(spread().corners.begin(), spread().corners.begin() + 2);
-  try {
-    calibrate_projector_intrinsics(two, spread().captures.board, t.width, t.height);
-    FAIL() << "two poses were accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("2 usable board poses, need at least 3"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(calibrate_projector_intrinsics(two, spread().captures.board, t.width, t.height),
+                        "2 usable board poses, need at least 3")
+      << "two poses were accepted";
   // A pose without its board, or with too few decoded corners, is dropped and named.
   std::vector<BoardCorners> three = two;
   three.push_back(spread().corners[2]);
   three.back().problem = "the camera does not see all 8x5 inner corners in the white frame";
   three.back().name = "pose-blocked";
-  try {
-    calibrate_projector_intrinsics(three, spread().captures.board, t.width, t.height);
-    FAIL() << "a pose without its board was counted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("pose-blocked: the camera does not see"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(calibrate_projector_intrinsics(three, spread().captures.board, t.width, t.height),
+                        "pose-blocked: the camera does not see")
+      << "a pose without its board was counted";
 }
 
 // The degenerate set: boards that all face the projector squarely (shifted only) cannot tell the
@@ -167,14 +162,16 @@ TEST(ProjectorIntrinsics, TooFewPosesAreRefused) {
 TEST(ProjectorIntrinsics, ParallelBoardsAreRefused) {
   const Intrinsics t = true_projector();
   const auto& run = bench_run("parallel", parallel_board_placements(4));
-  try {
-    const auto p = calibrate_projector_intrinsics(run.corners, run.captures.board, t.width, t.height);
-    FAIL() << "parallel boards were accepted: fx " << p.intrinsics.fx;
-  } catch (const Error& e) {
-    std::printf("%s\n", e.what());
-    EXPECT_NE(std::string(e.what()).find("refused"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("uncertain"), std::string::npos) << e.what();
-  }
+  double accepted_fx = 0;  // set only if the fit is (wrongly) accepted, for the failure message
+  const std::string e = likeness::test::error_message(
+      [&] {
+        accepted_fx = calibrate_projector_intrinsics(run.corners, run.captures.board, t.width, t.height).intrinsics.fx;
+      },
+      "parallel boards");
+  ASSERT_FALSE(e.empty()) << "parallel boards were accepted: fx " << accepted_fx;
+  std::printf("%s\n", e.c_str());
+  EXPECT_NE(e.find("refused"), std::string::npos) << e;
+  EXPECT_NE(e.find("uncertain"), std::string::npos) << e;
 }
 
 IntrinsicsFile sample_file() {
@@ -207,31 +204,26 @@ TEST(IntrinsicsFile, RoundTripsAndFeedsTheSolve) {
 
 TEST(IntrinsicsFile, BadFilesAreRefusedNamingTheField) {
   const std::string good = format_intrinsics_file(sample_file());
-  const auto expect_error = [](const std::string& text, const std::string& part) {
-    try {
-      parse_intrinsics_file(text, "x.intrinsics");
-      ADD_FAILURE() << "accepted; expected an error containing " << part;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  };
-  expect_error(good.substr(0, good.size() / 2), "x.intrinsics: not a projector intrinsics file");
-  expect_error("{\"format\": \"likeness-calibration\"}", "not a likeness projector intrinsics file");
+  const auto parse = [](const std::string& text) { parse_intrinsics_file(text, "x.intrinsics"); };
+  EXPECT_ERROR_CONTAINS(parse(good.substr(0, good.size() / 2)), "x.intrinsics: not a projector intrinsics file");
+  EXPECT_ERROR_CONTAINS(parse("{\"format\": \"likeness-calibration\"}"), "not a likeness projector intrinsics file");
   auto j = nlohmann::json::parse(good);
   auto edit = [&](auto change) {
     nlohmann::json k = j;
     change(k);
     return k.dump();
   };
-  expect_error(edit([](nlohmann::json& k) { k["version"] = 2; }), "version 2 is not supported");
-  expect_error(edit([](nlohmann::json& k) { k["projector"].erase("fx"); }), "field 'projector.fx' is missing");
-  expect_error(edit([](nlohmann::json& k) { k["projector"]["fy"] = -3; }), "projector.fx/fy");
-  expect_error(edit([](nlohmann::json& k) { k["projector"]["cx"] = 5000; }), "projector.cx/cy");
-  expect_error(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {0, 0, 0}; }), "projector.distortion");
-  expect_error(edit([](nlohmann::json& k) { k["board"]["inner_rows"] = 1; }), "field 'board'");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["version"] = 2; })), "version 2 is not supported");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["projector"].erase("fx"); })),
+                        "field 'projector.fx' is missing");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["projector"]["fy"] = -3; })), "projector.fx/fy");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["projector"]["cx"] = 5000; })), "projector.cx/cy");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {0, 0, 0}; })),
+                        "projector.distortion");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["board"]["inner_rows"] = 1; })), "field 'board'");
   // A lens that folds over the image is refused by the loader, naming the field.
-  expect_error(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {-10.0, 0, 0, 0, 0}; }),
-               "field 'projector.distortion' is refused: the lens distortion folds");
+  EXPECT_ERROR_CONTAINS(parse(edit([](nlohmann::json& k) { k["projector"]["distortion"] = {-10.0, 0, 0, 0, 0}; })),
+                        "field 'projector.distortion' is refused: the lens distortion folds");
   // Another resolution, or a distortion beyond any rectilinear lens, is refused for the solve.
   const IntrinsicsFile f = sample_file();
   EXPECT_THROW(intrinsics_for_solve(f, 1280, 800, "x.intrinsics"), Error);
@@ -242,12 +234,9 @@ TEST(IntrinsicsFile, BadFilesAreRefusedNamingTheField) {
   EXPECT_EQ(carried.distortion, wide.fit.intrinsics.distortion);
   IntrinsicsFile bent = f;
   bent.fit.intrinsics.distortion[0] = 4.0;  // k1 at a 12-degree lens: about 58 px at the corners
-  try {
-    intrinsics_for_solve(bent, 640, 400, "x.intrinsics");
-    ADD_FAILURE() << "an implausible lens was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("more than any rectilinear projector lens"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(intrinsics_for_solve(bent, 640, 400, "x.intrinsics"),
+                        "more than any rectilinear projector lens")
+      << "an implausible lens was accepted";
 }
 
 }  // namespace
