@@ -8,6 +8,7 @@
 #include "avatar/capture/grid_corpus.h"
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::capture {
 namespace {
@@ -17,15 +18,7 @@ namespace fs = std::filesystem;
 #define EXPECT_CONTAINS(haystack, needle) \
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack)
 
-std::string parse_error(const std::string& text) {
-  try {
-    parse_align(text, "planted.align");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "parsed without error:\n" << text;
-  return {};
-}
+void parse(const std::string& text) { parse_align(text, "planted.align"); }
 
 TEST(ParseAlign, ReadsWordsAndSilences) {
   const std::string text =
@@ -50,33 +43,26 @@ TEST(ParseAlign, GapsBetweenWordsAreAllowed) {
 
 TEST(ParseAlign, BadLinesNameTheFileLineAndCause) {
   const std::string good = "0 23750 sil\n";
-  std::string m = parse_error(good + "23750 29500\n");
-  EXPECT_CONTAINS(m, "planted.align:2:");
-  EXPECT_CONTAINS(m, "expected 'start end word', found 2 fields");
-  EXPECT_CONTAINS(parse_error(good + "23750 29500 bin extra\n"), "found 4 fields");
-  m = parse_error(good + "23750 2950x bin\n");
-  EXPECT_CONTAINS(m, "planted.align:2:");
-  EXPECT_CONTAINS(m, "end time '2950x' is not a non-negative integer");
-  EXPECT_CONTAINS(parse_error("-5 100 sil\n"), "start time '-5'");
-  EXPECT_CONTAINS(parse_error("1.5 100 sil\n"), "start time '1.5'");
-  EXPECT_CONTAINS(parse_error("0 99999999999 sil\n"), "end time '99999999999'");
-  EXPECT_CONTAINS(parse_error(good + "23750 29500 Bin\n"), "word 'Bin' is not lower-case letters");
-  m = parse_error(good + "29500 29500 bin\n");
-  EXPECT_CONTAINS(m, "planted.align:2:");
-  EXPECT_CONTAINS(m, "end 29500 is not after start 29500");
-  EXPECT_CONTAINS(parse_error(good + "30000 29500 bin\n"), "is not after start");
+  EXPECT_ERROR_CONTAINS(parse(good + "23750 29500\n"), "planted.align:2:", "expected 'start end word', found 2 fields");
+  EXPECT_ERROR_CONTAINS(parse(good + "23750 29500 bin extra\n"), "found 4 fields");
+  EXPECT_ERROR_CONTAINS(parse(good + "23750 2950x bin\n"),
+                        "planted.align:2:", "end time '2950x' is not a non-negative integer");
+  EXPECT_ERROR_CONTAINS(parse("-5 100 sil\n"), "start time '-5'");
+  EXPECT_ERROR_CONTAINS(parse("1.5 100 sil\n"), "start time '1.5'");
+  EXPECT_ERROR_CONTAINS(parse("0 99999999999 sil\n"), "end time '99999999999'");
+  EXPECT_ERROR_CONTAINS(parse(good + "23750 29500 Bin\n"), "word 'Bin' is not lower-case letters");
+  EXPECT_ERROR_CONTAINS(parse(good + "29500 29500 bin\n"), "planted.align:2:", "end 29500 is not after start 29500");
+  EXPECT_ERROR_CONTAINS(parse(good + "30000 29500 bin\n"), "is not after start");
 }
 
 TEST(ParseAlign, NonMonotonicTimesAreErrors) {
-  const std::string m = parse_error("0 23750 sil\n23750 29500 bin\n29000 34000 blue\n");
-  EXPECT_CONTAINS(m, "planted.align:3:");
-  EXPECT_CONTAINS(m, "not monotonic");
-  EXPECT_CONTAINS(m, "'blue' starts at 29000, before 'bin' ends at 29500");
+  EXPECT_ERROR_CONTAINS(parse("0 23750 sil\n23750 29500 bin\n29000 34000 blue\n"),
+                        "planted.align:3:", "not monotonic", "'blue' starts at 29000, before 'bin' ends at 29500");
 }
 
 TEST(ParseAlign, EmptyFileIsAnError) {
-  EXPECT_CONTAINS(parse_error(""), "planted.align: no words");
-  EXPECT_CONTAINS(parse_error("\n  \n"), "no words");
+  EXPECT_ERROR_CONTAINS(parse(""), "planted.align: no words");
+  EXPECT_ERROR_CONTAINS(parse("\n  \n"), "no words");
 }
 
 TEST(DecodeSentence, TheDocumentedExample) {
@@ -101,35 +87,23 @@ TEST(DecodeSentence, EveryCode) {
 }
 
 TEST(DecodeSentence, BadIdsSayWhichPosition) {
-  auto error_of = [](const std::string& id) -> std::string {
-    try {
-      decode_sentence(id);
-    } catch (const Error& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << id << " decoded";
-    return {};
-  };
-  EXPECT_CONTAINS(error_of("bbaf2"), "expected 6 characters, found 5");
-  EXPECT_CONTAINS(error_of("xbaf2n"), "'x' at position 1 is not a command (b/l/p/s) code");
-  EXPECT_CONTAINS(error_of("bxaf2n"), "position 2 is not a colour");
-  EXPECT_CONTAINS(error_of("bbxf2n"), "position 3 is not a preposition");
-  EXPECT_CONTAINS(error_of("bbaw2n"), "position 4 is not a letter (a..z without w)");
-  EXPECT_CONTAINS(error_of("bbaf0n"), "position 5 is not a digit");
-  EXPECT_CONTAINS(error_of("bbaf2x"), "position 6 is not an adverb");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bbaf2"), "expected 6 characters, found 5");
+  EXPECT_ERROR_CONTAINS(decode_sentence("xbaf2n"), "'x' at position 1 is not a command (b/l/p/s) code");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bxaf2n"), "position 2 is not a colour");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bbxf2n"), "position 3 is not a preposition");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bbaw2n"), "position 4 is not a letter (a..z without w)");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bbaf0n"), "position 5 is not a digit");
+  EXPECT_ERROR_CONTAINS(decode_sentence("bbaf2x"), "position 6 is not an adverb");
 }
 
 TEST(CheckAlignment, MatchesAndMismatches) {
   const auto words = parse_align("0 10 sil\n10 20 bin\n20 30 blue\n30 40 at\n40 50 f\n50 60 sp\n"
                                  "60 70 two\n70 80 now\n80 90 sil\n", "a");
   EXPECT_NO_THROW(check_alignment_matches_id("bbaf2n", words));
-  try {
-    check_alignment_matches_id("bbaf3n", words);
-    ADD_FAILURE() << "mismatch not found";
-  } catch (const Error& e) {
-    EXPECT_CONTAINS(e.what(), "'bin blue at f two now' differ from the sentence its id codes, "
-                              "'bin blue at f three now'");
-  }
+  EXPECT_ERROR_CONTAINS(check_alignment_matches_id("bbaf3n", words),
+                        "'bin blue at f two now' differ from the sentence its id codes, "
+                        "'bin blue at f three now'")
+      << "mismatch not found";
 }
 
 TEST(AlignUnits, OneThousandUnitsPerFrameAt25Fps) {

@@ -13,6 +13,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "planted_tracks.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::capture {
 namespace {
@@ -40,15 +41,9 @@ void put_u32(std::string& bytes, size_t at, uint32_t value) {
 }
 
 std::string parse_error(const std::string& bytes) {
-  try {
-    parse_track(bytes, "planted.track");
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.rfind("track file 'planted.track': ", 0), 0u) << message;
-    return message;
-  }
-  ADD_FAILURE() << "parsed without error";
-  return {};
+  const std::string message = likeness::test::error_message([&] { parse_track(bytes, "planted.track"); }, "parse_track");
+  EXPECT_EQ(message.rfind("track file 'planted.track': ", 0), 0u) << message;
+  return message;
 }
 
 void expect_same(const ClipTrack& a, const ClipTrack& b) {
@@ -146,12 +141,7 @@ TEST(TrackFile, RecordCorruptions) {
 
 TEST(TrackFile, LoadNamesTheMissingFile) {
   const fs::path path = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "capture" / "no_such.track";
-  try {
-    load_track(path);
-    ADD_FAILURE() << "loaded";
-  } catch (const Error& e) {
-    EXPECT_CONTAINS(e.what(), path.string());
-  }
+  EXPECT_ERROR_CONTAINS(load_track(path), path.string()) << "loaded";
 }
 
 TEST(TrackFile, AnUnwritableIdIsRefused) {
