@@ -9,6 +9,7 @@
 #include "avatar/audio/audio_file.h"
 #include "avatar/common/error.h"
 #include "tests/audio/encode_with_libav.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::audio {
 namespace {
@@ -42,16 +43,6 @@ double amplitude_at(const Audio& a, double hz) {
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string expect_error(const std::filesystem::path& p) {
-  try {
-    load_audio(p);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for " << p;
-  return {};
 }
 
 TEST(AudioFile, SaveWavThenLoadGivesTheSameSamples) {
@@ -121,13 +112,11 @@ TEST(AudioFile, FlacStereoIsMixedDownToMono) {
 
 TEST(AudioFile, ErrorsNameTheFileAndTheCause) {
   const auto dir = fresh_dir("errors");
-  EXPECT_NE(expect_error(dir / "missing.wav").find("not found"), std::string::npos);
-  EXPECT_NE(expect_error(dir).find("directory"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "missing.wav"), "not found");
+  EXPECT_ERROR_CONTAINS(load_audio(dir), "directory");
 
   write_text(dir / "notes.wav", "these are words, not audio\n");
-  const std::string text = expect_error(dir / "notes.wav");
-  EXPECT_NE(text.find("notes.wav"), std::string::npos) << text;
-  EXPECT_NE(text.find("not a readable media file"), std::string::npos) << text;
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "notes.wav"), "notes.wav", "not a readable media file");
 
   // A WAV cut half-way through its data: the header still promises the whole second.
   save_wav(Audio{sine(440, 8000, 16000, 1.0), 16000}, dir / "whole.wav");
@@ -136,17 +125,17 @@ TEST(AudioFile, ErrorsNameTheFileAndTheCause) {
     return std::string(std::istreambuf_iterator<char>(in), {});
   }();
   write_text(dir / "cut.wav", bytes.substr(0, bytes.size() / 2));
-  EXPECT_NE(expect_error(dir / "cut.wav").find("truncated"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "cut.wav"), "truncated");
   write_text(dir / "header_only.wav", bytes.substr(0, 30));
-  EXPECT_NE(expect_error(dir / "header_only.wav").find("header_only.wav"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "header_only.wav"), "header_only.wav");
   EXPECT_NO_THROW(load_audio(dir / "whole.wav"));  // control: the uncut file loads
 
   // A media file without audio: a one-frame grey image.
   write_text(dir / "picture.pgm", std::string("P5\n2 2\n255\n") + std::string(4, '\x80'));
-  EXPECT_NE(expect_error(dir / "picture.pgm").find("no audio stream"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "picture.pgm"), "no audio stream");
 
   save_wav(Audio{{}, 16000}, dir / "empty.wav");
-  EXPECT_NE(expect_error(dir / "empty.wav").find("empty"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_audio(dir / "empty.wav"), "empty");
 
   EXPECT_THROW(load_audio(dir / "whole.wav", 0), Error);
 }

@@ -8,6 +8,7 @@
 #include "avatar/hmm/baum_welch.h"
 #include "avatar/hmm/flat_start.h"
 #include "tests/hmm/planted_hmm.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::hmm {
 namespace {
@@ -149,13 +150,7 @@ TEST(BaumWelch, BadInputNamesTheUtterance) {
   ModelSet set = untrained_copy(truth);
   flat_start(set, data);
   data[2].models.push_back("ZZ");
-  try {
-    reestimate(set, data);
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("utt2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'ZZ'"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(reestimate(set, data), "utt2", "'ZZ'");
   data[2].models.pop_back();
   data[1].observations = Eigen::MatrixXd::Zero(30, 4);
   EXPECT_THROW(reestimate(set, data), Error);

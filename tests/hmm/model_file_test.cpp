@@ -13,6 +13,7 @@
 #include "avatar/hmm/questions.h"
 #include "avatar/hmm/triphones.h"
 #include "tests/hmm/planted_hmm.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::hmm {
 namespace {
@@ -153,15 +154,9 @@ TEST(ModelFile, EachCorruptionHasAClearError) {
       text += line + "\n";
     }
     ASSERT_GT(edited, 0) << c.label << ": no line starts with '" << c.prefix << "'";
-    try {
-      parse_model_set(text, "corrupt.hmm");
-      ADD_FAILURE() << c.label << ": loaded without an error";
-    } catch (const Error& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("corrupt.hmm:" + std::to_string(edited + (c.label == "trailing")) + ": "), std::string::npos)
-          << c.label << ": " << what;
-      EXPECT_NE(what.find(c.cause), std::string::npos) << c.label << ": " << what;
-    }
+    EXPECT_ERROR_CONTAINS(parse_model_set(text, "corrupt.hmm"),
+                          "corrupt.hmm:" + std::to_string(edited + (c.label == "trailing")) + ": ", c.cause)
+        << c.label;
   }
 }
 
@@ -189,21 +184,12 @@ TEST(ModelFile, TruncationAndDimensionMismatchAreCaught) {
     EXPECT_THROW(parse_model_set(cut, "cut.hmm"), Error) << fraction;
   }
   // Cut exactly before the closing line: only the missing "end" tells.
-  try {
-    parse_model_set(good.substr(0, good.rfind("end\n")), "cut.hmm");
-    ADD_FAILURE() << "loaded without its end";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("file ends early (truncated?) while expecting 'end'"), std::string::npos)
-        << e.what();
-  }
-  try {
-    parse_model_set(good, "model.hmm", 27);
-    ADD_FAILURE() << "a 3-dimensional model loaded as 27-dimensional";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("model.hmm:2: model dimension 3 does not match the expected 27"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(parse_model_set(good.substr(0, good.rfind("end\n")), "cut.hmm"),
+                        "file ends early (truncated?) while expecting 'end'")
+      << "loaded without its end";
+  EXPECT_ERROR_CONTAINS(parse_model_set(good, "model.hmm", 27),
+                        "model.hmm:2: model dimension 3 does not match the expected 27")
+      << "a 3-dimensional model loaded as 27-dimensional";
   EXPECT_THROW(load_model_set(output_dir() / "does_not_exist.hmm"), Error);
 }
 

@@ -14,6 +14,7 @@
 #include "avatar/motion/basis_file.h"
 #include "avatar/photo/build_avatar.h"
 #include "avatar/photo/face_fit.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::photo {
 namespace {
@@ -42,15 +43,6 @@ FeaturePoints prototype_points() {
   return p;
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(FeaturePoints, JsonRoundTripAndBadFiles) {
   const FeaturePoints p = prototype_points();
   const FeaturePoints q = parse_points_json(format_points_json(p), "p.json");
@@ -64,16 +56,16 @@ TEST(FeaturePoints, JsonRoundTripAndBadFiles) {
     t.erase(at, end - at + 1);
     return t;
   };
-  expect_error([&] { parse_points_json(without("nose_tip"), "p.json"); }, "missing: nose_tip");
+  EXPECT_ERROR_CONTAINS(parse_points_json(without("nose_tip"), "p.json"), "missing: nose_tip");
   std::string outside = text;
   const size_t chin = outside.find("\"chin\": [");
   outside.replace(chin, outside.find('\n', chin) - chin, "\"chin\": [9999.0, 10.0],");
-  expect_error([&] { parse_points_json(outside, "p.json"); }, "'chin'");
+  EXPECT_ERROR_CONTAINS(parse_points_json(outside, "p.json"), "'chin'");
   std::string unknown = text;
   unknown.replace(unknown.find("\"chin\""), 6, "\"chinn\"");
-  expect_error([&] { parse_points_json(unknown, "p.json"); }, "unknown point 'chinn'");
-  expect_error([&] { parse_points_json("{\"format\": \"likeness-points\", \"version\": 2}", "p.json"); }, "version");
-  expect_error([&] { parse_points_json("not json", "p.json"); }, "not valid JSON");
+  EXPECT_ERROR_CONTAINS(parse_points_json(unknown, "p.json"), "unknown point 'chinn'");
+  EXPECT_ERROR_CONTAINS(parse_points_json("{\"format\": \"likeness-points\", \"version\": 2}", "p.json"), "version");
+  EXPECT_ERROR_CONTAINS(parse_points_json("not json", "p.json"), "not valid JSON");
 }
 
 std::string encode(const cv::Mat& m, const std::string& ext) {
@@ -101,13 +93,13 @@ TEST(PhotoFile, ColourModesSizesAndDamage) {
   std::string huge = encode(colour, ".png");
   const unsigned char size[8] = {0, 0, 0x4E, 0x20, 0, 0, 0x4E, 0x20};
   huge.replace(16, 8, reinterpret_cast<const char*>(size), 8);
-  expect_error([&] { decode_photo(huge, "huge.png"); }, "20000x20000");
+  EXPECT_ERROR_CONTAINS(decode_photo(huge, "huge.png"), "20000x20000");
   const std::string jpeg = encode(colour, ".jpg");
-  expect_error([&] { decode_photo(jpeg.substr(0, jpeg.size() / 2), "cut.jpg"); }, "truncated");
+  EXPECT_ERROR_CONTAINS(decode_photo(jpeg.substr(0, jpeg.size() / 2), "cut.jpg"), "truncated");
   const std::string png = encode(colour, ".png");
-  expect_error([&] { decode_photo(png.substr(0, png.size() / 2), "cut.png"); }, "cut.png");
-  expect_error([&] { decode_photo("hello, not an image", "t.png"); }, "not an image");
-  expect_error([&] { decode_photo("", "e.png"); }, "empty");
+  EXPECT_ERROR_CONTAINS(decode_photo(png.substr(0, png.size() / 2), "cut.png"), "cut.png");
+  EXPECT_ERROR_CONTAINS(decode_photo("hello, not an image", "t.png"), "not an image");
+  EXPECT_ERROR_CONTAINS(decode_photo("", "e.png"), "empty");
 }
 
 TEST(PhotoFile, AppliesExifOrientation) {
@@ -175,16 +167,16 @@ TEST(AvatarPackage, SavesLoadsAndValidates) {
   const std::string good = manifest;
   manifest.replace(manifest.find("face_vertices 468"), 17, "face_vertices 99999");
   write_file_atomically(dir / "avatar.txt", [&](std::ostream& o) { o << manifest; });
-  expect_error([&] { load_avatar(dir); }, "face_vertices 99999");
+  EXPECT_ERROR_CONTAINS(load_avatar(dir), "face_vertices 99999");
   write_file_atomically(dir / "avatar.txt", [&](std::ostream& o) { o << good.substr(0, good.find("basis")); });
-  expect_error([&] { load_avatar(dir); }, "truncated");
+  EXPECT_ERROR_CONTAINS(load_avatar(dir), "truncated");
   write_file_atomically(dir / "avatar.txt", [&](std::ostream& o) { o << good; });
   fs::remove(dir / "basis.txt");
-  expect_error([&] { load_avatar(dir); }, "basis.txt");
+  EXPECT_ERROR_CONTAINS(load_avatar(dir), "basis.txt");
   // A folder that is not a package is never overwritten.
   const fs::path other = out_dir("package-other");
   std::ofstream(other / "keep.txt") << "mine";
-  expect_error([&] { save_avatar(a, other); }, "not an avatar package");
+  EXPECT_ERROR_CONTAINS(save_avatar(a, other), "not an avatar package");
   EXPECT_TRUE(fs::exists(other / "keep.txt"));
   // No temporary folders are left behind.
   for (const auto& e : fs::directory_iterator(dir.parent_path()))
@@ -196,8 +188,8 @@ TEST(AvatarPackage, RefusesPointsForAnotherPhoto) {
   BuildReport report;
   const motion::Basis basis =
       motion::load_basis(fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1/motion_basis.txt");
-  expect_error([&] { build_avatar(Photo{photo, {}}, prototype_points(), prototype(), basis, {}, report); },
-               "640x640 image but the photo is 300x300");
+  EXPECT_ERROR_CONTAINS(build_avatar(Photo{photo, {}}, prototype_points(), prototype(), basis, {}, report),
+                        "640x640 image but the photo is 300x300");
 }
 
 

@@ -10,6 +10,7 @@
 #include "avatar/synth/motion_track.h"
 #include "avatar/synth/synthesize.h"
 #include "tests/synth/planted_synth.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::synth {
 namespace {
@@ -85,16 +86,11 @@ TEST(MotionFile, FormatIsVersionedText) {
 
 // Expects parsing `text` to fail with an error naming `line` (when > 0) and containing `cause`.
 void expect_error(const std::string& text, int line, const std::string& cause) {
-  try {
-    parse_motion_track(text, "bad.motion");
-    ADD_FAILURE() << "no error for " << cause;
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    if (line > 0) {
-      EXPECT_EQ(what.rfind("bad.motion:" + std::to_string(line) + ": ", 0), 0u) << what;
-    }
-    EXPECT_NE(what.find(cause), std::string::npos) << what;
+  const std::string what = likeness::test::error_message([&] { parse_motion_track(text, "bad.motion"); }, cause);
+  if (line > 0) {
+    EXPECT_EQ(what.rfind("bad.motion:" + std::to_string(line) + ": ", 0), 0u) << what;
   }
+  EXPECT_NE(what.find(cause), std::string::npos) << what;
 }
 
 // The good file with the first occurrence of `from` replaced by `to`.

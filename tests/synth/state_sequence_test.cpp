@@ -7,6 +7,7 @@
 #include "avatar/common/error.h"
 #include "avatar/synth/state_sequence.h"
 #include "tests/synth/planted_synth.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::synth {
 namespace {
@@ -56,25 +57,18 @@ TEST(StateSequence, StressPicksTheVariant) {
 }
 
 TEST(StateSequence, TimingContractViolationsAreClearErrors) {
-  const auto expect_error = [](const speech::PhoneTiming& t, const std::string& needle) {
-    try {
-      validate_timing(t);
-      ADD_FAILURE() << "no error for '" << needle << "'";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  expect_error({{}, 1.0}, "no phones");
-  expect_error({{{"XX", 0, 0.0, 0.1}}, 0.1}, "phone 0 'XX' is not a CMU phone");
-  expect_error({{{"aa", 0, 0.0, 0.1}}, 0.1}, "not a CMU phone");
-  expect_error({{{"AA1", 0, 0.0, 0.1}}, 0.1}, "not a CMU phone");
-  expect_error({{{"AA", 3, 0.0, 0.1}}, 0.1}, "stress 3");
-  expect_error({{{"B", 0, 0.2, 0.2}}, 0.2}, "not after it starts");
-  expect_error({{{"B", 0, -0.1, 0.2}}, 0.2}, "before 0 s");
-  expect_error({{{"B", 0, 0.0, nan}}, 0.2}, "not finite");
-  expect_error({{{"B", 0, 0.0, 0.1}, {"AA", 1, 0.15, 0.3}}, 0.3}, "phone 1 'AA': starts at 0.150000 s");
-  expect_error({{{"B", 0, 0.0, 0.1}}, 0.05}, "ends before the last phone");
+  EXPECT_ERROR_CONTAINS(validate_timing({{}, 1.0}), "no phones");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"XX", 0, 0.0, 0.1}}, 0.1}), "phone 0 'XX' is not a CMU phone");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"aa", 0, 0.0, 0.1}}, 0.1}), "not a CMU phone");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"AA1", 0, 0.0, 0.1}}, 0.1}), "not a CMU phone");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"AA", 3, 0.0, 0.1}}, 0.1}), "stress 3");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"B", 0, 0.2, 0.2}}, 0.2}), "not after it starts");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"B", 0, -0.1, 0.2}}, 0.2}), "before 0 s");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"B", 0, 0.0, nan}}, 0.2}), "not finite");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"B", 0, 0.0, 0.1}, {"AA", 1, 0.15, 0.3}}, 0.3}),
+                        "phone 1 'AA': starts at 0.150000 s");
+  EXPECT_ERROR_CONTAINS(validate_timing({{{"B", 0, 0.0, 0.1}}, 0.05}), "ends before the last phone");
   // Rounded timings (a millisecond apart) and an unknown duration (0) are accepted.
   EXPECT_NO_THROW(validate_timing({{{"B", 0, 0.0, 0.1}, {"AA", 1, 0.1005, 0.3}}, 0.0}));
   EXPECT_THROW(state_sequence(testing::planted_set(), {{}, 0.0}), Error);
