@@ -3,6 +3,7 @@
 
 #include "avatar/common/error.h"
 #include "avatar/eval/corpus_timing.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::eval {
 namespace {
@@ -41,12 +42,7 @@ TEST(CorpusTiming, PhonesShareTheWordAndSilencesFillTheRest) {
 
 TEST(CorpusTiming, AnUnknownWordIsNamed) {
   const std::vector<capture::AlignedWord> words{{0, 10000, "sil"}, {10000, 25000, "blorf"}};
-  try {
-    timing_from_align(words, lexicon(), 0.0);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("blorf"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(timing_from_align(words, lexicon(), 0.0), "blorf");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "avatar/common/error.h"
 #include "avatar/eval/eval_data.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::eval {
 namespace {
@@ -73,12 +74,7 @@ TEST(EvalFolder, IdListsPlainAndFromTheHmmLog) {
   write(dir / "hmm_log.txt", "likeness-hmm-log 1\ntrain_clips 801\ndev_clips 2\ndev_clip bbas3a\ndev_clip bbbm2p\n");
   EXPECT_EQ(load_id_list(dir / "hmm_log.txt"), (std::vector<std::string>{"bbas3a", "bbbm2p"}));
   write(dir / "bad.txt", "bbaf2n\nnot an id\n");
-  try {
-    load_id_list(dir / "bad.txt");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.txt:2"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(load_id_list(dir / "bad.txt"), "bad.txt:2");
   EXPECT_THROW(load_id_list(dir / "missing.txt"), Error);
 }
 

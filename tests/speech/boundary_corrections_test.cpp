@@ -9,6 +9,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "avatar/speech/boundary_corrections.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -175,12 +176,7 @@ TEST(BoundaryCorrections, SilenceKeepsSixFramesAndAShortNeighbourIsNotPushedBack
 TEST(BoundaryCorrections, AFolderIsNotAFile) {
   const auto dir = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "speech" / "folder.corrections";
   std::filesystem::create_directories(dir);
-  try {
-    BoundaryCorrections::load(dir);
-    ADD_FAILURE() << "a folder loaded";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("is not a file"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(BoundaryCorrections::load(dir), "is not a file") << "a folder loaded";
 }
 
 TEST(BoundaryCorrections, FileRoundTripAndDamage) {
@@ -207,12 +203,7 @@ TEST(BoundaryCorrections, FileRoundTripAndDamage) {
   };
   for (const auto& [text, cause] : cases) {
     write_file_atomically(dir / "bad.corrections", [&](std::ostream& o) { o << text; });
-    try {
-      BoundaryCorrections::load(dir / "bad.corrections");
-      ADD_FAILURE() << "loaded: " << text;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(cause), std::string::npos) << e.what();
-    }
+    EXPECT_ERROR_CONTAINS(BoundaryCorrections::load(dir / "bad.corrections"), cause) << "file: " << text;
   }
 }
 

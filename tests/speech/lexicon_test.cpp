@@ -2,6 +2,7 @@
 
 #include "avatar/speech/lexicon.h"
 #include "avatar/speech/phone_set.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -40,12 +41,7 @@ TEST(Lexicon, ReadsFestivalEntriesWithStress) {
 }
 
 TEST(Lexicon, MalformedEntriesNameTheLine) {
-  try {
-    Lexicon::parse("(\"ok\" nil (((ow) 1)))\n(\"bad\" nil (((q x) 1)))\n", "planted");
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("planted:2"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(Lexicon::parse("(\"ok\" nil (((ow) 1)))\n(\"bad\" nil (((q x) 1)))\n", "planted"), "planted:2");
 }
 
 TEST(Lexicon, CoversTheGridVocabularyFromFestlexCmu) {

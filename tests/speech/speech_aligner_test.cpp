@@ -11,6 +11,7 @@
 #include "avatar/speech/speech_aligner.h"
 #include "avatar/speech/sphinx_transcript.h"
 #include "tests/speech/alignment_checks.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -32,15 +33,6 @@ const EspeakSynthesizer& raw_espeak() {
 }
 
 audio::Audio to_audio(const SynthesizedSpeech& s) { return audio::Audio{s.audio, s.sample_rate}; }
-
-std::string error_of(const audio::Audio& a, std::string_view transcript) {
-  try {
-    aligner().align(a, transcript);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 bool is_stop(const std::string& p) { return p == "P" || p == "B" || p == "T" || p == "D" || p == "K" || p == "G"; }
 
@@ -114,18 +106,17 @@ TEST(SpeechAligner, TheSameSpeechUnderAnotherTranscriptIsRefused) {
   const SynthesizedSpeech s = raw_espeak().synthesize("the quick brown fox jumps over the lazy dog");
   EXPECT_NO_THROW(aligner().align(to_audio(s), "the quick brown fox jumps over the lazy dog"));  // control
   for (const char* wrong : {"please give me a cup of tea with milk", "seven", "one two three four five six seven eight nine"}) {
-    const std::string e = error_of(to_audio(s), wrong);
-    EXPECT_NE(e.find("does not fit"), std::string::npos) << wrong << ": " << e;
+    EXPECT_ERROR_CONTAINS(aligner().align(to_audio(s), wrong), "does not fit") << wrong;
   }
 }
 
 TEST(SpeechAligner, SilentAudioIsAnError) {
   const audio::Audio zeros{std::vector<int16_t>(32000, 0), 16000};
-  EXPECT_NE(error_of(zeros, "hello world").find("silent"), std::string::npos);
-  EXPECT_NE(error_of(zeros, "").find("silent"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(aligner().align(zeros, "hello world"), "silent");
+  EXPECT_ERROR_CONTAINS(aligner().align(zeros, ""), "silent");
   audio::Audio hiss{std::vector<int16_t>(32000), 16000};
   for (size_t k = 0; k < hiss.samples.size(); ++k) hiss.samples[k] = static_cast<int16_t>((k * 7919) % 61 - 30);
-  EXPECT_NE(error_of(hiss, "hello world").find("silent"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(aligner().align(hiss, "hello world"), "silent");
 }
 
 TEST(SpeechAligner, NoTranscriptAndNothingRecognisedIsAnError) {
@@ -138,17 +129,17 @@ TEST(SpeechAligner, NoTranscriptAndNothingRecognisedIsAnError) {
     noise.samples[k] = static_cast<int16_t>((static_cast<int>(state >> 20) - 2048) / 8);
   }
   for (const audio::Audio* a : {&tone, &noise}) {
-    const std::string e = error_of(*a, " \t\n ");
-    EXPECT_NE(e.find("found no words"), std::string::npos) << e;
+    EXPECT_ERROR_CONTAINS(aligner().align(*a, " \t\n "), "found no words");
   }
 }
 
 TEST(SpeechAligner, AudioTooShortForItsTranscriptIsAnError) {
   const SynthesizedSpeech s = raw_espeak().synthesize("hello");
-  const std::string e = error_of(to_audio(s), "hello this is a far longer sentence than the audio could ever hold in it");
-  EXPECT_NE(e.find("too short"), std::string::npos) << e;
-  EXPECT_NE(error_of(audio::Audio{std::vector<int16_t>(800, 1000), 16000}, "hi").find("too short"), std::string::npos);
-  EXPECT_NE(error_of(audio::Audio{{1, 2, 3}, 0}, "hi").find("sample rate"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(
+      aligner().align(to_audio(s), "hello this is a far longer sentence than the audio could ever hold in it"),
+      "too short");
+  EXPECT_ERROR_CONTAINS(aligner().align(audio::Audio{std::vector<int16_t>(800, 1000), 16000}, "hi"), "too short");
+  EXPECT_ERROR_CONTAINS(aligner().align(audio::Audio{{1, 2, 3}, 0}, "hi"), "sample rate");
 }
 
 TEST(SpeechAligner, UnknownWordsArePronouncedByEspeakWithAWarning) {

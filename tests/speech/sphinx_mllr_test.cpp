@@ -12,6 +12,7 @@
 #include "avatar/speech/espeak_synthesizer.h"
 #include "avatar/speech/speech_aligner.h"
 #include "avatar/speech/sphinx_decoder.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -52,24 +53,18 @@ std::string transform_text(double scale, double bias, int streams = 3, int lengt
   return out.str();
 }
 
-std::string load_error(const fs::path& mllr) {
-  try {
-    SphinxDecoder d(SphinxModelPaths{kAcousticModel, AlignerOptions{}.dictionary, {}, mllr});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+// The decoder checks the transform when it is built.
+void load_with_mllr(const fs::path& mllr) {
+  SphinxDecoder d(SphinxModelPaths{kAcousticModel, AlignerOptions{}.dictionary, {}, mllr});
 }
 
 void expect_refused(const std::string& name, const std::string& text, const std::string& cause) {
   const fs::path p = scratch_file(name, text);
-  const std::string error = load_error(p);
-  EXPECT_NE(error.find(p.string()), std::string::npos) << name << ": " << error;
-  EXPECT_NE(error.find(cause), std::string::npos) << name << ": " << error;
+  EXPECT_ERROR_CONTAINS(load_with_mllr(p), p.string(), cause) << name;
 }
 
 TEST(SphinxMllr, MissingOrMalformedTransformsAreRefusedWithTheirCause) {
-  EXPECT_NE(load_error("/nonexistent/acoustic.mllr").find("'/nonexistent/acoustic.mllr' not found"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(load_with_mllr("/nonexistent/acoustic.mllr"), "'/nonexistent/acoustic.mllr' not found");
   expect_refused("empty.mllr", "", "ends before the number of classes");
   expect_refused("text.mllr", "1\n3\n13\n1 0 zero", "line 4: 'zero' is not a finite number");
   expect_refused("nan.mllr", "1\n3\n13\nnan", "'nan' is not a finite number");
@@ -107,31 +102,22 @@ fs::path model_copy(const std::string& name, const std::string& drop, const std:
   return dir;
 }
 
-std::string model_error(const fs::path& model) {
-  try {
-    SphinxDecoder d(SphinxModelPaths{model, AlignerOptions{}.dictionary, {}, {}});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+void load_model(const fs::path& model) { SphinxDecoder d(SphinxModelPaths{model, AlignerOptions{}.dictionary, {}, {}}); }
 
 // Some of PocketSphinx's model readers exit() the process on a missing or broken file: every
 // file is checked before it reads them, and the error names the file.
 TEST(SphinxModel, MissingOrBrokenModelFilesAreRefusedBeforePocketSphinxReadsThem) {
-  EXPECT_EQ(model_error(model_copy("complete", "")), "") << "the copy itself loads";
+  EXPECT_NO_THROW(load_model(model_copy("complete", ""))) << "the copy itself loads";
   const fs::path no_variances = model_copy("no_variances", "variances");
-  EXPECT_NE(model_error(no_variances).find((no_variances / "variances").string() + "' not found"), std::string::npos)
-      << model_error(no_variances);
+  EXPECT_ERROR_CONTAINS(load_model(no_variances), (no_variances / "variances").string() + "' not found");
   const fs::path bad_tmat = model_copy("bad_tmat", "transition_matrices", "not a parameter file\n");
-  EXPECT_NE(model_error(bad_tmat).find("transition_matrices' is not a Sphinx-III parameter file"), std::string::npos)
-      << model_error(bad_tmat);
+  EXPECT_ERROR_CONTAINS(load_model(bad_tmat), "transition_matrices' is not a Sphinx-III parameter file");
   const fs::path no_order = model_copy("no_order", "variances", "s3\nversion 1.0\nendhdr\nxxxx");
-  EXPECT_NE(model_error(no_order).find("no byte-order word"), std::string::npos) << model_error(no_order);
+  EXPECT_ERROR_CONTAINS(load_model(no_order), "no byte-order word");
   const fs::path no_weights = model_copy("no_weights", "sendump");
-  EXPECT_NE(model_error(no_weights).find("sendump"), std::string::npos) << model_error(no_weights);
+  EXPECT_ERROR_CONTAINS(load_model(no_weights), "sendump");
   const fs::path no_noise = model_copy("no_noise", "noisedict");
-  EXPECT_NE(model_error(no_noise).find("noisedict"), std::string::npos) << model_error(no_noise);
+  EXPECT_ERROR_CONTAINS(load_model(no_noise), "noisedict");
 }
 
 TEST(SphinxMllr, IdentityAlignsAsNoneAndARealTransformChangesTheFit) {

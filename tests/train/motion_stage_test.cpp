@@ -9,6 +9,7 @@
 #include "avatar/mesh/mesh.h"
 #include "avatar/motion/landmark_map.h"
 #include "avatar/train/motion_stage.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::train {
 namespace {
@@ -144,12 +145,7 @@ TEST(ModelFiles, LandmarkModelAndAlphasRoundTrip) {
   std::string text = read_file(dir / "alphas.txt");
   text.resize(text.size() / 2);
   write_file_atomically(dir / "truncated.txt", [&](std::ostream& out) { out << text; });
-  try {
-    load_alphas(dir / "truncated.txt");
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("truncated.txt"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(load_alphas(dir / "truncated.txt"), "truncated.txt");
 }
 
 }  // namespace

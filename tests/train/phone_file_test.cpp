@@ -6,6 +6,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "avatar/train/phone_stage.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::train {
 namespace {
@@ -70,12 +71,7 @@ TEST(PhoneFile, DamageIsReportedWithTheLine) {
   };
   for (const auto& [text, cause] : cases) {
     write_file_atomically(path, [&](std::ostream& o) { o << text; });
-    try {
-      load_phone_timing(path);
-      ADD_FAILURE() << "loaded: " << text;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(cause), std::string::npos) << e.what();
-    }
+    EXPECT_ERROR_CONTAINS(load_phone_timing(path), cause) << "file: " << text;
   }
 }
 

@@ -20,6 +20,7 @@
 #include "avatar/common/plot.h"
 #include "avatar/train/report_logs.h"
 #include "avatar/train/report_stage.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::train {
 namespace {
@@ -213,13 +214,8 @@ TEST(ReportStage, MissingInputNamesTheFile) {
                         Case{p.data / "align" / "bbaf2n.align", "corpus"}}) {
     const Planted q = plant("missing");
     fs::remove(c.file);
-    try {
-      run_report_stage(q.options(), [](const std::string&) {});
-      ADD_FAILURE() << "no error without " << c.file;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(c.file.string()), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(c.stage), std::string::npos) << e.what();
-    }
+    EXPECT_ERROR_CONTAINS(run_report_stage(q.options(), [](const std::string&) {}), c.file.string(), c.stage)
+        << "without " << c.file;
     EXPECT_FALSE(fs::exists(q.model / "report.md")) << "no report from incomplete inputs";
   }
 }
@@ -229,12 +225,8 @@ TEST(ReportStage, CorruptLogNamesFileAndLine) {
   write_file_atomically(p.work / "hmm_log.txt", [](std::ostream& o) {
     o << "likeness-hmm-log 1\ntrain_clips 2\npass seventy 2 0 monophone 1/6\n";
   });
-  try {
-    run_report_stage(p.options(), [](const std::string&) {});
-    FAIL() << "a corrupt hmm log was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find((p.work / "hmm_log.txt").string()), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(run_report_stage(p.options(), [](const std::string&) {}), (p.work / "hmm_log.txt").string())
+      << "a corrupt hmm log was accepted";
 }
 
 TEST(ReportLogs, RoundTrip) {
