@@ -9,8 +9,11 @@
 // malloc and stdio usable in a forked child of a threaded process. The work must not wait on
 // locks that other threads of the parent might hold. The child dies with its parent
 // (PR_SET_PDEATHSIG).
+#include <sys/types.h>
+
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -29,5 +32,58 @@ std::string run_in_child(const std::function<void(int fd)>& work, const ChildLim
 
 // For the child's work: writes all of `bytes` to fd, retrying short writes. False on failure.
 bool write_all(int fd, std::string_view bytes);
+
+// The child's side of a ChildWorker: requests in, one answer per request out.
+class WorkerChannel {
+ public:
+  WorkerChannel(int fd, std::chrono::milliseconds watchdog) : fd_(fd), watchdog_(watchdog) {}
+  // The next request; nullopt once the parent has closed its end (or sent a broken frame).
+  std::optional<std::string> next();
+  // False when the parent is gone.
+  bool answer(std::string_view bytes);
+
+ private:
+  int fd_;
+  std::chrono::milliseconds watchdog_;  // a request running this long past the parent's timeout ends the child
+};
+
+// A forked child that serves requests for as long as it lives, so that a caller making many calls
+// pays for one fork and one start of the untrusted code instead of one per call. The fork's other
+// cost is the parent's: every page it writes afterwards is copied once (copy-on-write), which a
+// fork per call paid again after every call (measured: motion synthesis right after a per-call
+// eSpeak fork took 3 to 9 times as long as the same synthesis again).
+//
+// serve(channel) runs in the child (same rules as run_in_child's work); it reads requests with
+// channel.next() until that gives nullopt and answers each one. Returning ends the child with 0,
+// throwing with 1. call() sends one request and waits for its answer within limits.timeout; a
+// crash, a hang (killed), an exit or an oversized answer is a likeness::Error naming the call's
+// `what` (the constructor's `what` when empty) and the cause, after which the worker is dead (alive() false) and the caller makes a new one. The
+// child holds copies of the parent's pages as they were at the fork, so memory the parent frees
+// afterwards stays used until the worker ends. Not thread-safe: one call at a time per worker.
+class ChildWorker {
+ public:
+  using Serve = std::function<void(WorkerChannel&)>;
+  ChildWorker(const Serve& serve, ChildLimits limits, std::string what);
+  ~ChildWorker();  // ends the child (SIGKILL: it holds nothing worth saving) and reaps it
+  ChildWorker(const ChildWorker&) = delete;
+  ChildWorker& operator=(const ChildWorker&) = delete;
+
+  std::string call(std::string_view request, const std::string& what = {});
+  bool alive() const { return pid_ > 0; }
+  // True (and the worker dead) when the child has ended since its last call, e.g. killed while
+  // idle by the out-of-memory killer or an operator; lets a caller start a new one instead of
+  // failing the next call.
+  bool ended_while_idle();
+  pid_t pid() const { return pid_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what, const std::string& why);  // kills, reaps, throws
+  [[noreturn]] void fail_with_exit_status(const std::string& what);  // the child closed its end
+
+  ChildLimits limits_;
+  std::string what_;
+  int fd_ = -1;
+  pid_t pid_ = -1;
+};
 
 }  // namespace likeness::speech

@@ -47,7 +47,7 @@ void put_bytes(std::string& out, std::string_view s) {
 
 class Reader {
  public:
-  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
+  Reader(std::string_view bytes, std::string_view kind) : bytes_(bytes), kind_(kind) {}
   template <typename T>
   T get() {
     T v{};
@@ -55,7 +55,7 @@ class Reader {
     return v;
   }
   std::string_view take(size_t n) {
-    if (n > bytes_.size()) throw Error("eSpeak NG child process: malformed answer (truncated)");
+    if (n > bytes_.size()) malformed("truncated");
     const std::string_view head = bytes_.substr(0, n);
     bytes_.remove_prefix(n);
     return head;
@@ -64,35 +64,42 @@ class Reader {
   // A count of items of at least `item_size` bytes each, checked against what is left.
   size_t count(size_t item_size) {
     const uint32_t n = get<uint32_t>();
-    if (n > bytes_.size() / item_size) throw Error("eSpeak NG child process: malformed answer (count)");
+    if (n > bytes_.size() / item_size) malformed("count");
     return n;
   }
   bool done() const { return bytes_.empty(); }
+  [[noreturn]] void malformed(std::string_view why) const {
+    throw Error("eSpeak NG child process: malformed " + std::string(kind_) + " (" + std::string(why) + ")");
+  }
 
  private:
   std::string_view bytes_;
+  std::string_view kind_;  // "answer" or "request"
 };
 
 constexpr std::string_view kMagicOk = "LKES1 ok";
 constexpr std::string_view kMagicError = "LKES1 error";
+constexpr std::string_view kMagicRequest = "LKES1 speak";
 
 }  // namespace
 
-std::vector<EspeakPiece> run_espeak(const EspeakRequest& request) {
+void start_espeak(const std::string& voice, int words_per_minute) {
   const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
                                      espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
   if (rate != kEspeakSampleRate)
     throw Error("eSpeak NG did not start (espeak_Initialize returned " + std::to_string(rate) +
                 "; is espeak-ng-data installed? apt-get install espeak-ng)");
-  if (espeak_SetVoiceByName(request.voice.c_str()) != EE_OK)
-    throw Error("eSpeak NG has no voice '" + request.voice + "' (espeak-ng --voices lists them)");
-  if (espeak_SetParameter(espeakRATE, request.words_per_minute, 0) != EE_OK)
-    throw Error("eSpeak NG refused the rate " + std::to_string(request.words_per_minute) + " words per minute");
+  if (espeak_SetVoiceByName(voice.c_str()) != EE_OK)
+    throw Error("eSpeak NG has no voice '" + voice + "' (espeak-ng --voices lists them)");
+  if (espeak_SetParameter(espeakRATE, words_per_minute, 0) != EE_OK)
+    throw Error("eSpeak NG refused the rate " + std::to_string(words_per_minute) + " words per minute");
   espeak_SetSynthCallback(on_synth);
+}
 
-  std::vector<EspeakPiece> pieces(request.pieces.size());
+std::vector<EspeakPiece> speak_pieces(const std::vector<std::string>& texts) {
+  std::vector<EspeakPiece> pieces(texts.size());
   for (size_t i = 0; i < pieces.size(); ++i) {
-    const std::string& text = request.pieces[i];
+    const std::string& text = texts[i];
     g_piece = &pieces[i];
     const espeak_ERROR status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
                                              espeakCHARS_UTF8, nullptr, nullptr);
@@ -101,7 +108,22 @@ std::vector<EspeakPiece> run_espeak(const EspeakRequest& request) {
       throw Error("eSpeak NG: espeak_Synth failed (" + std::to_string(static_cast<int>(status)) + ")");
     pieces[i].phonemes = text_to_phonemes(text);
   }
-  espeak_Terminate();
+  return pieces;
+}
+
+std::string encode_espeak_request(const std::vector<std::string>& pieces) {
+  std::string out(kMagicRequest);
+  put_u32(out, static_cast<uint32_t>(pieces.size()));
+  for (const std::string& p : pieces) put_bytes(out, p);
+  return out;
+}
+
+std::vector<std::string> decode_espeak_request(std::string_view bytes) {
+  if (!bytes.starts_with(kMagicRequest)) throw Error("eSpeak NG child process: malformed request (no header)");
+  Reader r(bytes.substr(kMagicRequest.size()), "request");
+  std::vector<std::string> pieces(r.count(sizeof(uint32_t)));
+  for (std::string& p : pieces) p = r.bytes();
+  if (!r.done()) r.malformed("trailing bytes");
   return pieces;
 }
 
@@ -128,15 +150,15 @@ std::string encode_espeak_error(std::string_view message) {
 
 std::vector<EspeakPiece> decode_espeak_answer(std::string_view bytes) {
   if (bytes.starts_with(kMagicError)) {
-    Reader r(bytes.substr(kMagicError.size()));
+    Reader r(bytes.substr(kMagicError.size()), "answer");
     throw Error(std::string(r.bytes()));
   }
   if (!bytes.starts_with(kMagicOk)) throw Error("eSpeak NG child process: malformed answer (no header)");
-  Reader r(bytes.substr(kMagicOk.size()));
+  Reader r(bytes.substr(kMagicOk.size()), "answer");
   std::vector<EspeakPiece> pieces(r.count(3 * sizeof(uint32_t)));
   for (EspeakPiece& p : pieces) {
     const std::string_view audio = r.bytes();
-    if (audio.size() % sizeof(int16_t) != 0) throw Error("eSpeak NG child process: malformed answer (audio)");
+    if (audio.size() % sizeof(int16_t) != 0) r.malformed("audio");
     p.audio.resize(audio.size() / sizeof(int16_t));
     std::memcpy(p.audio.data(), audio.data(), audio.size());
     p.events.resize(r.count(sizeof(uint32_t) + sizeof(int64_t)));
@@ -146,7 +168,7 @@ std::vector<EspeakPiece> decode_espeak_answer(std::string_view bytes) {
     }
     p.phonemes = r.bytes();
   }
-  if (!r.done()) throw Error("eSpeak NG child process: malformed answer (trailing bytes)");
+  if (!r.done()) r.malformed("trailing bytes");
   return pieces;
 }
 

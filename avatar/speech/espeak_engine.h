@@ -1,7 +1,7 @@
 #pragma once
 // The only code that calls libespeak-ng, and what it hands back: per piece of text, the audio,
 // the PHONEME events and the espeak_TextToPhonemes string. EspeakSynthesizer runs this in a
-// forked child (espeak_child_process.h), so the answer also has a byte encoding for the pipe.
+// forked child (espeak_child_process.h), so requests and answers also have a byte encoding.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,19 +23,21 @@ struct EspeakPiece {
                          // separated by spaces, stress marks ' and , before their vowel
 };
 
-struct EspeakRequest {
-  std::string voice;
-  int words_per_minute = 175;
-  std::vector<std::string> pieces;  // valid UTF-8 each; may be empty (just checks the voice)
-};
+// Initialises eSpeak NG in this process (synchronous output, phoneme events) and selects the voice
+// and rate. Throws likeness::Error when eSpeak cannot start or the voice does not exist. Call it
+// once per process: eSpeak keeps global state (and its TextToPhonemes crashes when no voice is
+// set, so the voice is checked first).
+void start_espeak(const std::string& voice, int words_per_minute);
 
-// Initialises eSpeak NG in this process (synchronous output, phoneme events), selects the voice
-// and rate and synthesises every piece. Throws likeness::Error when eSpeak cannot start, the
-// voice does not exist or a call fails. Call it once per process: eSpeak keeps global state
-// (and its TextToPhonemes crashes when no voice is set, so the voice is checked first).
-std::vector<EspeakPiece> run_espeak(const EspeakRequest& request);
+// Synthesises every piece (valid UTF-8 each) with the eSpeak that start_espeak set up. Throws
+// likeness::Error when a call fails.
+std::vector<EspeakPiece> speak_pieces(const std::vector<std::string>& pieces);
 
-// The child's answer on the pipe: either pieces or an error message.
+// The request to the child: the pieces of text. Throws likeness::Error on a malformed request.
+std::string encode_espeak_request(const std::vector<std::string>& pieces);
+std::vector<std::string> decode_espeak_request(std::string_view bytes);
+
+// The child's answer: either pieces or an error message.
 std::string encode_espeak_answer(const std::vector<EspeakPiece>& pieces);
 std::string encode_espeak_error(std::string_view message);
 // Throws likeness::Error with the child's message, or naming a malformed answer.

@@ -1,6 +1,7 @@
 #include "avatar/speech/espeak_synthesizer.h"
 
 #include <algorithm>
+#include <mutex>
 
 #include "avatar/common/error.h"
 #include "avatar/speech/espeak_child_process.h"
@@ -13,10 +14,17 @@ namespace {
 
 constexpr int kMinRate = 80, kMaxRate = 450;  // espeakRATE_MINIMUM, espeakRATE_MAXIMUM
 
-// "eSpeak NG on "Hello wor…"": errors say which text failed.
-std::string describe(const EspeakRequest& request) {
+// A fresh worker after this many calls bounds whatever the worker itself might accumulate in a
+// kiosk that runs for weeks (a precaution: eSpeak's state does not change there, the requests run
+// in grandchildren). The restart costs one fork and eSpeak's start, 20-80 ms.
+constexpr int kCallsPerWorker = 500;
+
+std::string name_of(const std::string& voice) { return "eSpeak NG (voice " + voice + ")"; }
+
+// "eSpeak NG (voice en-us) on "Hello wor…"": errors say which text failed.
+std::string describe(const std::string& voice, const std::vector<std::string>& pieces) {
   std::string text;
-  for (const std::string& p : request.pieces) text += p;
+  for (const std::string& p : pieces) text += p;
   constexpr size_t kShown = 40;
   std::string shown;
   size_t chars = 0;
@@ -26,24 +34,51 @@ std::string describe(const EspeakRequest& request) {
     shown += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
   }
   if (chars > kShown) shown += "\xE2\x80\xA6";
-  std::string out = "eSpeak NG (voice " + request.voice + ")";
-  if (!request.pieces.empty()) out += " on \"" + shown + "\"";
+  std::string out = name_of(voice);
+  if (!pieces.empty()) out += " on \"" + shown + "\"";
   return out;
 }
 
-std::vector<EspeakPiece> run_isolated(const EspeakRequest& request, std::chrono::milliseconds timeout) {
-  const std::string answer = run_in_child(
-      [&](int fd) {
-        std::string bytes;
-        try {
-          bytes = encode_espeak_answer(run_espeak(request));
-        } catch (const std::exception& e) {
-          bytes = encode_espeak_error(e.what());
-        }
-        if (!write_all(fd, bytes)) throw Error("cannot write the answer");
-      },
-      ChildLimits{timeout}, describe(request));
-  return decode_espeak_answer(answer);
+// The worker's loop: eSpeak started once with the synthesizer's voice and rate, then one answer
+// per request, each made in a grandchild forked from that clean state (run_in_child). Two
+// reasons: eSpeak's output depends on what it said before in the same process (measured: the
+// same sentence 13 to 1,100 samples longer after other sentences), so this keeps every call
+// equal to a fresh eSpeak's; and a crash or hang ends only the grandchild, which this worker
+// reports as the answer. eSpeak cannot be restarted instead (espeak_Terminate then
+// espeak_Initialize hung, measured). A voice that fails to start is the answer to every request
+// (the parent's first request is the constructor's check, which then throws).
+void serve_espeak(WorkerChannel& channel, const EspeakOptions& options) {
+  std::string failure;
+  try {
+    start_espeak(options.voice, options.words_per_minute);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  while (const std::optional<std::string> request = channel.next()) {
+    std::string bytes;
+    try {
+      if (!failure.empty()) throw Error(failure);
+      const std::vector<std::string> pieces = decode_espeak_request(*request);
+      if (pieces.empty()) {
+        bytes = encode_espeak_answer({});
+      } else {
+        bytes = run_in_child(
+            [&pieces](int fd) {
+              std::string answer;
+              try {
+                answer = encode_espeak_answer(speak_pieces(pieces));
+              } catch (const std::exception& e) {
+                answer = encode_espeak_error(e.what());
+              }
+              if (!write_all(fd, answer)) throw Error("cannot write the answer");
+            },
+            ChildLimits{options.timeout}, describe(options.voice, pieces));
+      }
+    } catch (const std::exception& e) {
+      bytes = encode_espeak_error(e.what());
+    }
+    if (!channel.answer(bytes)) return;
+  }
 }
 
 std::string plural(size_t n, const std::string& one, const std::string& many) {
@@ -51,6 +86,42 @@ std::string plural(size_t n, const std::string& one, const std::string& many) {
 }
 
 }  // namespace
+
+struct EspeakSynthesizer::Workers {
+  struct Worker {
+    std::unique_ptr<ChildWorker> process;
+    int calls = 0;
+  };
+  std::mutex mutex;
+  std::vector<Worker> idle;  // each serves one call at a time; a busy one is out of this list
+};
+
+std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>& pieces) const {
+  Workers::Worker worker;
+  {
+    const std::lock_guard lock(workers_->mutex);
+    while (!workers_->idle.empty() && !worker.process) {
+      worker = std::move(workers_->idle.back());
+      workers_->idle.pop_back();
+      if (worker.process->ended_while_idle()) worker = {};  // killed from outside: not this text's fault
+    }
+  }
+  if (!worker.process) {
+    // The worker's own deadline is a backstop: it times out its grandchild itself and says so.
+    const ChildLimits limits{options_.timeout + std::chrono::seconds(5)};
+    worker.process = std::make_unique<ChildWorker>(
+        [options = options_](WorkerChannel& channel) { serve_espeak(channel, options); }, limits,
+        name_of(options_.voice) + " worker");
+  }
+  // A failing worker (it died or hung) is dropped here, its destructor ending the child. An error
+  // from eSpeak (in the grandchild) leaves the worker as it was, so it goes back to the pool.
+  const std::string answer = worker.process->call(encode_espeak_request(pieces));
+  if (++worker.calls < kCallsPerWorker) {
+    const std::lock_guard lock(workers_->mutex);
+    workers_->idle.push_back(std::move(worker));
+  }
+  return decode_espeak_answer(answer);
+}
 
 EspeakSynthesizer::EspeakSynthesizer(EspeakOptions options) : options_(std::move(options)) {
   if (options_.words_per_minute < kMinRate || options_.words_per_minute > kMaxRate)
@@ -62,7 +133,8 @@ EspeakSynthesizer::EspeakSynthesizer(EspeakOptions options) : options_(std::move
                          });
   if (bad_voice) throw Error("eSpeak NG voice name '" + options_.voice + "' is not a voice name");
   if (options_.timeout.count() <= 0) throw Error("eSpeak NG timeout must be positive");
-  run_isolated({options_.voice, options_.words_per_minute, {}}, options_.timeout);
+  workers_ = std::make_shared<Workers>();
+  speak({});  // starts the first worker: an unknown voice or a missing eSpeak fails here
 }
 
 SynthesizedSpeech EspeakSynthesizer::synthesize(std::string_view text) const {
@@ -79,8 +151,7 @@ SynthesizedSpeech EspeakSynthesizer::synthesize(std::string_view text) const {
                               " replaced by spaces");
   if (is_blank(clean.text)) return speech;
 
-  const EspeakRequest request{options_.voice, options_.words_per_minute, split_sentences(clean.text, kPieceCharacters)};
-  TimedAudio timed = build_timed_audio(run_isolated(request, options_.timeout), options_.timing);
+  TimedAudio timed = build_timed_audio(speak(split_sentences(clean.text, kPieceCharacters)), options_.timing);
   speech.audio = std::move(timed.audio);
   speech.timing = std::move(timed.timing);
   if (!timed.unknown_phonemes.empty()) {

@@ -2,12 +2,18 @@
 // Text to audio and time-labelled phones through eSpeak NG 1.51's C library: the paper's TTS
 // front end (section 4), producing the phone-timing contract (phone_timing.h).
 //
-// Every synthesize() call runs eSpeak in a fresh forked child process (espeak_child_process.h):
-// eSpeak NG has reported crashes on some inputs, a hang on long text, global state and a leak
-// per voice change, and none of that can reach the caller. A crash is a likeness::Error that
-// names the signal, a hang one that names the timeout. The cost is a process start and an eSpeak
-// initialisation per call (20-80 ms measured). synthesize() may run on several threads at once:
-// each call has its own child and eSpeak state.
+// eSpeak runs in forked child processes, never in this one: eSpeak NG has reported crashes on
+// some inputs, a hang on long text, global state and a leak per voice change, and none of that
+// can reach the caller. A worker process (ChildWorker, espeak_child_process.h) starts eSpeak once
+// with the voice and rate; each call is then made in a grandchild forked from that clean state,
+// so a crash (a likeness::Error naming the signal) or a hang (one naming the timeout) ends only
+// the grandchild, and every call says the same as a fresh eSpeak would. This process forks once
+// per worker instead of once per call: a fork makes every page this process writes afterwards
+// fault and copy once, which a fork per call paid again after each call (measured in eval:
+// motion synthesis just after a per-call fork took 3 to 9 times as long). The constructor starts
+// the first worker (20-80 ms: a fork and eSpeak's start); synthesize() borrows an idle one and
+// may run on several threads at once (a call that finds none idle starts another). Copies of a
+// synthesizer share its workers.
 //
 // Text: UTF-8; invalid bytes and control characters become spaces (counted in warnings). At
 // most kMaxCharacters code points per call, more is a likeness::Error (split the text; a kiosk
@@ -20,6 +26,7 @@
 // their closure and SIL at both ends (espeak_timing.h).
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,7 +55,7 @@ class EspeakSynthesizer {
   static constexpr size_t kMaxCharacters = 2000;
   static constexpr size_t kPieceCharacters = 500;
 
-  // Checks the options and that eSpeak starts with the voice (one child process). Throws
+  // Checks the options and that eSpeak starts with the voice (the first worker). Throws
   // likeness::Error naming the problem: a rate out of range, an unknown voice, eSpeak missing.
   explicit EspeakSynthesizer(EspeakOptions options = {});
 
@@ -59,7 +66,11 @@ class EspeakSynthesizer {
   const EspeakOptions& options() const { return options_; }
 
  private:
+  struct Workers;  // the idle worker processes (espeak_synthesizer.cpp)
+  std::vector<EspeakPiece> speak(const std::vector<std::string>& pieces) const;
+
   EspeakOptions options_;
+  std::shared_ptr<Workers> workers_;
 };
 
 }  // namespace likeness::speech
