@@ -29,6 +29,7 @@
 #include "kiosk/ui/landmark_editor.h"
 #include "tests/calib/camera_pose_fixture.h"
 #include "tests/calib/sim_fixture.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::calib {
 namespace {
@@ -108,29 +109,19 @@ TEST(CameraPose, FreeFocalAndCentreFromAGuess) {
 TEST(CameraPose, RefusesBadInputWithTheReason) {
   const auto clicks = true_clicks();
   const Intrinsics in = nominal_rig().camera.intrinsics;
-  const auto message = [&](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message([&] { solve_camera_pose(prototype_surface(), clicks, 640, 480, in, nominal_rig().glass); })
-                .find("the camera frame is 640x480 but the camera intrinsics are for 800x600"),
-            std::string::npos);
+  EXPECT_ERROR_CONTAINS(solve_camera_pose(prototype_surface(), clicks, 640, 480, in, nominal_rig().glass),
+                        "the camera frame is 640x480 but the camera intrinsics are for 800x600");
   const std::vector<Landmark> five(clicks.begin(), clicks.begin() + 5);
-  EXPECT_NE(message([&] { solve(five); }).find("too few landmarks: 5 clicked, the camera's pose needs at least 6"),
-            std::string::npos);
+  EXPECT_ERROR_CONTAINS(solve(five), "too few landmarks: 5 clicked, the camera's pose needs at least 6");
   CameraPoseOptions free;
   free.free_focal = true;
   const std::vector<Landmark> seven(clicks.begin(), clicks.begin() + 7);
-  EXPECT_NE(message([&] { solve(seven, free); }).find("needs at least 8 when its focal length"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(solve(seven, free), "needs at least 8 when its focal length");
   auto outside = clicks;
   outside[2].projector = Vec2(812.0, 300.0);
-  EXPECT_NE(message([&] { solve(outside); }).find("outside the 800x600 camera frame"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(solve(outside), "outside the 800x600 camera frame");
   // Sloppy clicks (3 px RMS): above the 1.0 px rule, the worst landmark named.
-  const std::string sloppy = message([&] { solve(noisy(clicks, 3.0, 1)); });
+  const std::string sloppy = likeness::test::error_message([&] { solve(noisy(clicks, 3.0, 1)); }, "3 px RMS clicks");
   std::printf("3 px RMS clicks: %s\n", sloppy.c_str());
   EXPECT_NE(sloppy.find("camera pose not accepted: landmark RMS"), std::string::npos) << sloppy;
   EXPECT_NE(sloppy.find("the worst: landmark"), std::string::npos) << sloppy;

@@ -17,6 +17,7 @@
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
 #include "grid_data.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::capture {
 namespace {
@@ -63,20 +64,10 @@ TEST_F(ShapeModelVsDlib, SubPixelPointsRoundToDlibsPoints) {
 
 TEST(ShapeModelFile, MissingAndWrongFilesAreNamedErrors) {
   const fs::path dir = test::fresh_output_dir("shape_model_file");
-  try {
-    ShapeModel::load(dir / "missing.dat");
-    ADD_FAILURE() << "loaded a missing file";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.dat' not found"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(ShapeModel::load(dir / "missing.dat"), "missing.dat' not found") << "loaded a missing file";
   const fs::path garbage = dir / "garbage.dat";
   write_file_atomically(garbage, [](std::ostream& out) { out << "this is not a dlib model\n"; });
-  try {
-    ShapeModel::load(garbage);
-    ADD_FAILURE() << "loaded a text file";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("garbage.dat'"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(ShapeModel::load(garbage), "garbage.dat'") << "loaded a text file";
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "avatar/eval/aligner_timing.h"
 #include "avatar/eval/eval_json.h"
 #include "avatar/eval/eval_run.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::eval {
 namespace {
@@ -109,12 +110,7 @@ TEST(EvalEndToEnd, AnEmptyFolderIsAClearError) {
   options.data_dir = dir;
   options.model_dir = fs::path(LIKENESS_SOURCE_DIR) / "avatar/models/grid-s1";
   options.timing = aligner_timing_factory();
-  try {
-    run_eval(options);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no clip to evaluate"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(run_eval(options), "no clip to evaluate");
 }
 
 }  // namespace

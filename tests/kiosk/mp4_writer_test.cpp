@@ -17,6 +17,7 @@ extern "C" {
 
 #include "avatar/common/error.h"
 #include "kiosk/media/mp4_writer.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::media {
 namespace {
@@ -192,12 +193,8 @@ TEST(Mp4Writer, RejectsBadFormatsAndFrames) {
 }
 
 TEST(Mp4Writer, UnwritableDirectoryIsNamed) {
-  try {
-    Mp4Writer writer("/proc/likeness-no-such-dir/out.mp4", {64, 48, 25, 20, 0});
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/proc/likeness-no-such-dir/out.mp4"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(Mp4Writer writer("/proc/likeness-no-such-dir/out.mp4", {64, 48, 25, 20, 0}),
+                        "/proc/likeness-no-such-dir/out.mp4");
 }
 
 TEST(Mp4Writer, AbandonedWriteKeepsTheOldFile) {

@@ -18,6 +18,7 @@
 #include "tests/kiosk/window_harness.h"
 #include "tests/support/golden.h"
 #include "tests/support/planted_basis.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness {
 namespace {
@@ -110,12 +111,8 @@ TEST(WindowSetup, MissingDisplayIsNamedInTheError) {
   const char* display = std::getenv("DISPLAY");
   const std::string saved = display ? display : "";
   unsetenv("DISPLAY");
-  try {
-    window::GlfwWindow window(window_options(64, 64));
-    ADD_FAILURE() << "a window opened without DISPLAY";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("DISPLAY is not set"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(window::GlfwWindow window(window_options(64, 64)), "DISPLAY is not set")
+      << "a window opened without DISPLAY";
   if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
 }
 
@@ -123,14 +120,8 @@ TEST_F(WindowTest, MonitorOutOfRangeListsTheMonitors) {
   window::WindowOptions options = window_options(64, 64);
   options.fullscreen = true;
   options.monitor = 7;
-  try {
-    window::GlfwWindow window(options);
-    ADD_FAILURE() << "monitor 7 was accepted";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("monitor 7 does not exist"), std::string::npos) << message;
-    EXPECT_NE(message.find("0: '"), std::string::npos) << "the message should list monitor 0: " << message;
-  }
+  EXPECT_ERROR_CONTAINS(window::GlfwWindow window(options), "monitor 7 does not exist", "0: '")
+      << "monitor 7 was accepted; the message should list monitor 0";
   EXPECT_FALSE(window::list_monitors().empty());
 }
 

@@ -20,6 +20,7 @@
 #include "avatar/photo/feature_points.h"
 #include "avatar/photo/frontal_detector.h"
 #include "avatar/photo/photo_file.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::photo {
 namespace {
@@ -96,12 +97,9 @@ TEST(FaceDetection, SmallFaceInLargePhotoIsFoundByTheFallback) {
     return w.find("px wide (under 100)") != std::string::npos;
   })) << found.warnings.size() << " warnings";
   // Negative control: without the fallback (both searches at 640 px) there is no face.
-  try {
-    detect_face(padded, model(), "padded", {kQuickSearchSide, kQuickSearchSide});
-    FAIL() << "the reduced copy alone found the small face: the fallback is not what this test shows";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no face found in 'padded'"), std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(detect_face(padded, model(), "padded", {kQuickSearchSide, kQuickSearchSide}),
+                        "no face found in 'padded'")
+      << "the reduced copy alone found the small face: the fallback is not what this test shows";
 }
 
 }  // namespace

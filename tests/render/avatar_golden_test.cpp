@@ -18,6 +18,7 @@
 #include "kiosk/app/prototype_avatar.h"
 #include "tests/support/golden.h"
 #include "tests/support/vulkan_test.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness {
 namespace {
@@ -361,12 +362,8 @@ TEST_F(AvatarGolden, InconsistentPartsAreRejected) {
   view.height = 64;
   app::AvatarAssets bad = *assets_;
   bad.mouth.vertices[3].anchor = 100000;
-  try {
-    app::AvatarScene scene(context(), bad, view);
-    ADD_FAILURE() << "an out-of-range mouth anchor was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("mouth vertex 3"), std::string::npos) << e.what();
-  }
+  EXPECT_ERROR_CONTAINS(app::AvatarScene scene(context(), bad, view), "mouth vertex 3")
+      << "an out-of-range mouth anchor was accepted";
   bad = *assets_;
   bad.eyes[1].radius = 0.0f;
   EXPECT_THROW(app::AvatarScene(context(), bad, view), Error);
