@@ -39,7 +39,7 @@ class CorruptMeshFile : public ::testing::Test {
   std::string load_error(const std::string& name, const std::string& text) const {
     const fs::path path = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "corrupt_mesh" / name;
     write_file_atomically(path, [&](std::ostream& out) { out << text; });
-    const std::string message = test::error_message([&] { load_mesh(path); }, name);
+    const std::string message = likeness::test::error_message([&] { load_mesh(path); }, name);
     EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << "message must start with the file: " << message;
     return message;
   }
