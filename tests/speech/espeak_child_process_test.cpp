@@ -10,19 +10,16 @@
 
 #include "avatar/common/error.h"
 #include "avatar/speech/espeak_child_process.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
 
 using namespace std::chrono_literals;
 
+// The message of the Error that running `work` in a child must end in ("" and a failure if none).
 std::string error_of(const std::function<void(int)>& work, ChildLimits limits = {}) {
-  try {
-    run_in_child(work, limits, "test child");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return likeness::test::error_message([&] { run_in_child(work, limits, "test child"); }, "test child");
 }
 
 TEST(EspeakChildProcess, ReturnsWhatTheChildWrote) {

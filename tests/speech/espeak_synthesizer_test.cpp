@@ -8,6 +8,7 @@
 #include "avatar/common/error.h"
 #include "avatar/speech/espeak_synthesizer.h"
 #include "avatar/speech/phone_set.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -149,18 +150,11 @@ TEST(EspeakSynthesizer, OtherVoiceAndBadOptions) {
   const SynthesizedSpeech s = british.synthesize("Hello world");
   expect_consistent(s);
   EXPECT_TRUE(s.warnings.empty());
-  const auto error = [](EspeakOptions o) {
-    try {
-      EspeakSynthesizer{std::move(o)};
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto construct = [](EspeakOptions o) { EspeakSynthesizer{std::move(o)}; };
   // eSpeak's TextToPhonemes crashes without a voice; the voice is checked first.
-  EXPECT_NE(error({.voice = "no-such-voice"}).find("has no voice 'no-such-voice'"), std::string::npos);
-  EXPECT_NE(error({.voice = "en gb"}).find("not a voice name"), std::string::npos);
-  EXPECT_NE(error({.voice = "en-us", .words_per_minute = 20}).find("outside 80 to 450"), std::string::npos);
+  EXPECT_ERROR_CONTAINS(construct({.voice = "no-such-voice"}), "has no voice 'no-such-voice'");
+  EXPECT_ERROR_CONTAINS(construct({.voice = "en gb"}), "not a voice name");
+  EXPECT_ERROR_CONTAINS(construct({.voice = "en-us", .words_per_minute = 20}), "outside 80 to 450");
 }
 
 TEST(EspeakSynthesizer, AwkwardInputNeverCrashes) {
@@ -198,13 +192,9 @@ std::string random_printable(size_t n, unsigned seed) {
 }
 
 TEST(EspeakSynthesizer, TooLongIsAClearError) {
-  try {
-    synthesizer().synthesize(random_printable(3000, 1));
-    FAIL() << "3000 characters were accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has 3000 characters; EspeakSynthesizer takes at most 2000 per call"),
-              std::string::npos) << e.what();
-  }
+  ASSERT_ERROR_CONTAINS(synthesizer().synthesize(random_printable(3000, 1)),
+                        "has 3000 characters; EspeakSynthesizer takes at most 2000 per call")
+      << "3000 characters were accepted";
 }
 
 TEST(EspeakSynthesizer, RandomPrintableTextSplitIntoPieces) {
