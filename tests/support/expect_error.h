@@ -6,8 +6,12 @@
 //
 //   EXPECT_ERROR_CONTAINS(load_mesh(path), path.string() + ":", "line 7", "truncated");
 //   ASSERT_ERROR_CONTAINS(parse(text), "expected 6");        // stops the test when it fails
-//   const std::string m = test::error_message([&] { load_mesh(path); }, "truncated file");
+//   const std::string m = likeness::test::error_message([&] { load_mesh(path); }, "truncated file");
 //   EXPECT_EQ(m.rfind(path.string() + ":", 0), 0u) << m;      // extra checks on the message
+//
+// Spell error_message in full: inside likeness::calib or likeness::capture, `test::` names those
+// modules' own test namespaces. ASSERT_ERROR_CONTAINS, like FAIL(), needs a void function. A
+// statement with a top-level comma outside parentheses (a braced list) goes in a helper or lambda.
 #include <gtest/gtest.h>
 
 #include <cxxabi.h>
