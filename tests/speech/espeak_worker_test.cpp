@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -148,6 +149,63 @@ TEST(ChildWorker, DestructionLeavesNoChildren) {
   }
 }
 
+// Forks a stand-in parent that starts a worker, has it serve "a", then (when `busy_with` is not
+// empty) sends that request from another thread, and dies without ending the worker. Returns the
+// worker's wait status, which this process (the subreaper that adopts the orphan) collects
+// within `patience`; -1 if the worker was still running then (it is killed).
+int status_of_orphaned_worker(const std::string& busy_with, std::chrono::milliseconds timeout,
+                              std::chrono::milliseconds patience) {
+  prctl(PR_SET_CHILD_SUBREAPER, 1);
+  int fds[2];
+  if (pipe(fds) != 0) return -2;
+  const pid_t parent = fork();
+  if (parent == 0) {
+    close(fds[0]);
+    auto* worker = new ChildWorker(test_serve, {timeout}, "test worker");  // never ended: the parent dies
+    worker->call("a");
+    const pid_t pid = worker->pid();
+    if (!busy_with.empty()) {
+      std::thread([worker, busy_with] { worker->call(busy_with); }).detach();
+      std::this_thread::sleep_for(100ms);  // the request is in the worker's hands
+    }
+    (void)!write(fds[1], &pid, sizeof pid);
+    _exit(0);
+  }
+  close(fds[1]);
+  pid_t worker = 0;
+  const bool got = read(fds[0], &worker, sizeof worker) == sizeof worker;
+  close(fds[0]);
+  waitpid(parent, nullptr, 0);
+  if (!got) return -2;
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(worker, &status, WNOHANG) == worker) return status;
+    std::this_thread::sleep_for(5ms);
+  }
+  kill(worker, SIGKILL);
+  waitpid(worker, nullptr, 0);
+  return -1;
+}
+
+TEST(ChildWorker, AnIdleWorkerEndsWhenItsParentDies) {
+  // The closed socket is end-of-file for the waiting worker: it returns and exits 0, at once.
+  const int status = status_of_orphaned_worker("", 30s, 5000ms);
+  ASSERT_NE(status, -1) << "the worker outlived its parent";
+  ASSERT_NE(status, -2) << "the stand-in parent failed";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+TEST(ChildWorker, ABusyWorkerEndsByItsWatchdogWhenItsParentDies) {
+  // "hang" sleeps 60 s; with nobody left to kill it, the alarm (timeout rounded up + 1 s) does.
+  const auto start = std::chrono::steady_clock::now();
+  const int status = status_of_orphaned_worker("hang", 300ms, 10000ms);
+  ASSERT_NE(status, -1) << "the hung worker outlived its parent by 10 s";
+  ASSERT_NE(status, -2) << "the stand-in parent failed";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) << status;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+}
+
 std::string labels(const SynthesizedSpeech& s) {
   std::string out;
   for (const auto& p : s.timing.phones) out += p.phone + std::to_string(p.stress) + " ";
@@ -196,12 +254,11 @@ TEST(EspeakWorker, AWorkerKilledWhileIdleIsReplaced) {
   ASSERT_EQ(now.size(), 1u);
   const pid_t victim = *now.begin();
   kill(victim, SIGKILL);  // as the out-of-memory killer or an operator would
-  // Wait until it has died (a zombie, not reaped yet), so the next call finds it ended.
+  // Wait until it can be reaped, without reaping it (WNOWAIT), so the next call finds it ended.
+  // (Its /proc state shows Z a little earlier under AddressSanitizer, whose threads die after.)
   for (int k = 0; k < 10000; ++k) {
-    std::ifstream stat("/proc/" + std::to_string(victim) + "/stat");
-    std::string pid_field, name, state;
-    stat >> pid_field >> name >> state;
-    if (state == "Z") break;
+    siginfo_t info{};
+    if (waitid(P_PID, static_cast<id_t>(victim), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == victim) break;
     std::this_thread::sleep_for(1ms);
   }
   const SynthesizedSpeech second = synthesizer.synthesize("Hello world.");
