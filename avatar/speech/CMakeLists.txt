@@ -5,7 +5,7 @@ target_link_libraries(avatar_speech PUBLIC avatar_common PRIVATE avatar_hmm like
 # Phone timing as HTK .lab and Praat TextGrid files.
 target_sources(avatar_speech PRIVATE phone_export.cpp)
 
-# Text to speech through eSpeak NG's C library, each call in a forked child (espeak_synthesizer.h).
+# Text to speech through eSpeak NG's C library, in worker processes (espeak_synthesizer.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 add_library(avatar_speech_espeak

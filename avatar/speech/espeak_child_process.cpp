@@ -35,7 +35,13 @@ enum class Orphan {
   // every copy is closed.
   if (fd > 3) close_range(3, static_cast<unsigned>(fd) - 1, 0);
   close_range(static_cast<unsigned>(fd) + 1, ~0u, 0);
-  for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGALRM}) signal(sig, SIG_DFL);
+  // Default dispositions and nothing blocked, whatever the forking thread had: SIGALRM is the
+  // worker's watchdog (SDL's threads, for one, block it), SIGCHLD must not be ignored or waitpid
+  // on a grandchild fails, SIGPIPE ends a child whose parent is gone.
+  for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP, SIGALRM, SIGCHLD}) signal(sig, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
   int status = 0;
   try {
     work(fd);
@@ -95,14 +101,28 @@ std::optional<std::string> WorkerChannel::next() {
   if (!read_exactly(fd_, reinterpret_cast<char*>(&size), sizeof size) || size > kMaxRequestBytes) return std::nullopt;
   std::string request(size, '\0');
   if (!read_exactly(fd_, request.data(), request.size())) return std::nullopt;
+  arm_watchdog();
+  return request;
+}
+
+void WorkerChannel::arm_watchdog() {
   // Busy: SIGALRM's default action ends this child a second after the parent's own deadline,
   // which matters only when the parent is no longer there to kill it (the child outlives the
   // thread that forked it, so PR_SET_PDEATHSIG would fire too early).
   alarm(static_cast<unsigned>((watchdog_.count() + 999) / 1000 + 1));
-  return request;
 }
 
-bool WorkerChannel::answer(std::string_view bytes) { return write_all(fd_, frame(bytes)); }
+bool WorkerChannel::answer(std::string_view bytes) {
+  // send() with MSG_NOSIGNAL: a parent that is gone is a false here, not a SIGPIPE.
+  const std::string out = frame(bytes);
+  for (std::string_view left = out; !left.empty();) {
+    const ssize_t n = send(fd_, left.data(), left.size(), MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    left.remove_prefix(static_cast<size_t>(n));
+  }
+  return true;
+}
 
 ChildWorker::ChildWorker(const Serve& serve, ChildLimits limits, std::string what)
     : limits_(limits), what_(std::move(what)) {
@@ -123,6 +143,7 @@ ChildWorker::ChildWorker(const Serve& serve, ChildLimits limits, std::string wha
     close(fds[0]);
     child_main(fds[1], parent, Orphan::kWatchdog, [&serve, this](int fd) {
       WorkerChannel channel(fd, limits_.timeout);
+      channel.arm_watchdog();  // serve's own start (before its first next()) is bounded too
       serve(channel);
     });
   }
@@ -168,14 +189,14 @@ void ChildWorker::fail_with_exit_status(const std::string& what) {
     if ((r < 0 && errno != EINTR) || Clock::now() >= deadline) {
       kill_and_reap(pid_);
       pid_ = -1;
-      throw Error(what + ": closed its end without answering (killed)");
+      throw ChildEnded(what + ": closed its end without answering (killed)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   pid_ = -1;
   std::string why = describe_status(status);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) why += " without answering";
-  throw Error(what + ": " + why);
+  throw ChildEnded(what + ": " + why);
 }
 
 std::string ChildWorker::call(std::string_view request, const std::string& call_what) {

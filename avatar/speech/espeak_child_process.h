@@ -7,8 +7,8 @@
 // fork() copies only the calling thread. The child therefore does nothing but the work it is
 // given and _exit()s (no atexit handlers, no stdio flush of the parent's buffers); glibc keeps
 // malloc and stdio usable in a forked child of a threaded process. The work must not wait on
-// locks that other threads of the parent might hold. The child dies with its parent
-// (PR_SET_PDEATHSIG).
+// locks that other threads of the parent might hold. run_in_child's child dies with the thread
+// that forked it (PR_SET_PDEATHSIG); a ChildWorker's, below, by its socket and its alarm.
 #include <sys/types.h>
 
 #include <chrono>
@@ -16,6 +16,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "avatar/common/error.h"
 
 namespace likeness::speech {
 
@@ -38,13 +40,24 @@ class WorkerChannel {
  public:
   WorkerChannel(int fd, std::chrono::milliseconds watchdog) : fd_(fd), watchdog_(watchdog) {}
   // The next request; nullopt once the parent has closed its end (or sent a broken frame).
+  // Disarms the watchdog while it waits and arms it again for the request's work.
   std::optional<std::string> next();
   // False when the parent is gone.
   bool answer(std::string_view bytes);
+  // SIGALRM ends this child one second after the parent's timeout unless next() is called first.
+  void arm_watchdog();
 
  private:
   int fd_;
   std::chrono::milliseconds watchdog_;  // a request running this long past the parent's timeout ends the child
+};
+
+// The child ended (crashed, exited or closed its end) without answering a call: unlike a timeout
+// or an oversized answer, not necessarily the request's doing (the child may have been killed
+// from outside just before), so a caller may try once more on a new child.
+class ChildEnded : public Error {
+ public:
+  using Error::Error;
 };
 
 // A forked child that serves requests for as long as it lives, so that a caller making many calls
@@ -57,9 +70,13 @@ class WorkerChannel {
 // channel.next() until that gives nullopt and answers each one. Returning ends the child with 0,
 // throwing with 1. call() sends one request and waits for its answer within limits.timeout; a
 // crash, a hang (killed), an exit or an oversized answer is a likeness::Error naming the call's
-// `what` (the constructor's `what` when empty) and the cause, after which the worker is dead (alive() false) and the caller makes a new one. The
-// child holds copies of the parent's pages as they were at the fork, so memory the parent frees
-// afterwards stays used until the worker ends. Not thread-safe: one call at a time per worker.
+// `what` (the constructor's `what` when empty) and the cause (ChildEnded for a child that ended
+// without answering), after which the worker is dead (alive() false) and the caller makes a new
+// one. The child does not die with the thread that forked it (no PR_SET_PDEATHSIG): a parent
+// that dies closes the socket, which ends an idle child, and a busy one ends by its alarm a
+// second after the timeout. The child holds copies of the parent's pages as they were at the
+// fork, so memory the parent frees afterwards stays used until the worker ends. Not
+// thread-safe: one call at a time per worker.
 class ChildWorker {
  public:
   using Serve = std::function<void(WorkerChannel&)>;

@@ -87,17 +87,18 @@ std::string plural(size_t n, const std::string& one, const std::string& many) {
 
 }  // namespace
 
+struct EspeakSynthesizer::Worker {
+  std::unique_ptr<ChildWorker> process;
+  int calls = 0;
+};
+
 struct EspeakSynthesizer::Workers {
-  struct Worker {
-    std::unique_ptr<ChildWorker> process;
-    int calls = 0;
-  };
   std::mutex mutex;
   std::vector<Worker> idle;  // each serves one call at a time; a busy one is out of this list
 };
 
-std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>& pieces) const {
-  Workers::Worker worker;
+EspeakSynthesizer::Worker EspeakSynthesizer::borrow_worker() const {
+  Worker worker;
   {
     const std::lock_guard lock(workers_->mutex);
     while (!workers_->idle.empty() && !worker.process) {
@@ -111,16 +112,47 @@ std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>
     const ChildLimits limits{options_.timeout + std::chrono::seconds(5)};
     worker.process = std::make_unique<ChildWorker>(
         [options = options_](WorkerChannel& channel) { serve_espeak(channel, options); }, limits,
-        name_of(options_.voice) + " worker");
+        name_of(options_.voice) + ": the worker process");
   }
-  // A failing worker (it died or hung) is dropped here, its destructor ending the child. An error
-  // from eSpeak (in the grandchild) leaves the worker as it was, so it goes back to the pool.
-  const std::string answer = worker.process->call(encode_espeak_request(pieces));
-  if (++worker.calls < kCallsPerWorker) {
-    const std::lock_guard lock(workers_->mutex);
-    workers_->idle.push_back(std::move(worker));
+  return worker;
+}
+
+void EspeakSynthesizer::return_worker(Worker worker) const {
+  if (++worker.calls >= kCallsPerWorker) return;  // its destructor ends it
+  const std::lock_guard lock(workers_->mutex);
+  workers_->idle.push_back(std::move(worker));
+}
+
+std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>& pieces) const {
+  if (!workers_) throw Error(name_of(options_.voice) + ": this EspeakSynthesizer was moved from");
+  const std::string request = encode_espeak_request(pieces);
+  const std::string what = describe(options_.voice, pieces) + ": the worker process";
+  for (int attempt = 0;; ++attempt) {
+    Worker worker = borrow_worker();
+    const bool fresh = worker.calls == 0;
+    std::string answer;
+    try {
+      answer = worker.process->call(request, what);
+    } catch (const ChildEnded&) {
+      // eSpeak runs in the grandchild, so a worker that ended without answering was not ended by
+      // this text: killed from outside just before the call (a dying process is seen only once
+      // it can be reaped, measured: 8 of 20 calls right after a kill). One more try on a new one.
+      if (attempt == 0 && !fresh) continue;
+      throw;
+    }
+    // A failing worker (it died or hung) was dropped above, its destructor ending the child.
+    // An error from eSpeak in the grandchild leaves the worker as it was, except on a fresh
+    // worker's first answer, which may be its own failed start (then it is dropped).
+    std::vector<EspeakPiece> result;
+    try {
+      result = decode_espeak_answer(answer);
+    } catch (const Error&) {
+      if (!fresh) return_worker(std::move(worker));
+      throw;
+    }
+    return_worker(std::move(worker));
+    return result;
   }
-  return decode_espeak_answer(answer);
 }
 
 EspeakSynthesizer::EspeakSynthesizer(EspeakOptions options) : options_(std::move(options)) {

@@ -12,8 +12,9 @@
 // fault and copy once, which a fork per call paid again after each call (measured in eval:
 // motion synthesis just after a per-call fork took 3 to 9 times as long). The constructor starts
 // the first worker (20-80 ms: a fork and eSpeak's start); synthesize() borrows an idle one and
-// may run on several threads at once (a call that finds none idle starts another). Copies of a
-// synthesizer share its workers.
+// may run on several threads at once (a call that finds none idle starts another). A worker that
+// ends without answering (killed from outside) is replaced and the call tried once more. Copies
+// of a synthesizer share its workers; a moved-from one throws.
 //
 // Text: UTF-8; invalid bytes and control characters become spaces (counted in warnings). At
 // most kMaxCharacters code points per call, more is a likeness::Error (split the text; a kiosk
@@ -66,8 +67,11 @@ class EspeakSynthesizer {
   const EspeakOptions& options() const { return options_; }
 
  private:
-  struct Workers;  // the idle worker processes (espeak_synthesizer.cpp)
+  struct Worker;   // one worker process and its call count (espeak_synthesizer.cpp)
+  struct Workers;  // the idle ones
   std::vector<EspeakPiece> speak(const std::vector<std::string>& pieces) const;
+  Worker borrow_worker() const;             // an idle worker, or a new one
+  void return_worker(Worker worker) const;  // back to the idle ones, or ended after kCallsPerWorker
 
   EspeakOptions options_;
   std::shared_ptr<Workers> workers_;

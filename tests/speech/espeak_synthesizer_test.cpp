@@ -216,10 +216,10 @@ TEST(EspeakSynthesizer, LongTextAcrossPieces) {
 
 TEST(EspeakSynthesizer, ConcurrentCallsAgreeWithSerialOnes) {
 #if defined(__SANITIZE_ADDRESS__)
-  // Each call forks; under AddressSanitizer a fork while another thread is inside the sanitizer's
-  // allocator can leave the child waiting on a lock forever (seen in CI: the child was killed at
-  // the 30 s timeout). The plain build runs this test; the fork-in-a-threaded-program design is
-  // an open point of the synthesis issue.
+  // Calls that find no idle worker fork a new one from this threaded process; under
+  // AddressSanitizer a fork while another thread is inside the sanitizer's allocator can leave the
+  // child waiting on a lock forever (seen in CI when every call forked: the child was killed at
+  // the 30 s timeout). The plain build runs this test.
   GTEST_SKIP() << "fork from concurrent threads is not reliable under AddressSanitizer";
 #endif
   const std::vector<std::string> texts = {"Hello world.", "Peter picked a pepper.", "About a photograph.",

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include "avatar/common/error.h"
 #include "avatar/speech/espeak_child_process.h"
 #include "avatar/speech/espeak_synthesizer.h"
+#include "tests/support/expect_error.h"
 
 namespace likeness::speech {
 namespace {
@@ -40,13 +42,9 @@ void test_serve(WorkerChannel& channel) {
   }
 }
 
+// The message of the Error the call must end with (a test failure, and "", when it does not).
 std::string error_of(ChildWorker& worker, const std::string& request, const std::string& what = {}) {
-  try {
-    worker.call(request, what);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return likeness::test::error_message([&] { worker.call(request, what); }, "call(\"" + request + "\")");
 }
 
 // A reaped child no longer exists: kill(pid, 0) fails with ESRCH.
@@ -149,23 +147,41 @@ TEST(ChildWorker, DestructionLeavesNoChildren) {
   }
 }
 
-// Forks a stand-in parent that starts a worker, has it serve "a", then (when `busy_with` is not
-// empty) sends that request from another thread, and dies without ending the worker. Returns the
+struct Orphaning {
+  std::string busy_with;  // a request sent from another thread just before the parent dies
+  std::chrono::milliseconds timeout{30000};
+  bool block_sigalrm = false;    // the forking thread blocks SIGALRM, as SDL's threads do
+  bool slow_start = false;       // serve sleeps before its first next(), as a hung start would
+};
+
+// Forks a stand-in parent that starts a worker, has it serve "a" (unless slow_start), optionally
+// sends one more request from another thread, and dies without ending the worker. Returns the
 // worker's wait status, which this process (the subreaper that adopts the orphan) collects
-// within `patience`; -1 if the worker was still running then (it is killed).
-int status_of_orphaned_worker(const std::string& busy_with, std::chrono::milliseconds timeout,
-                              std::chrono::milliseconds patience) {
+// within `patience`; -1 if the worker was still running then (it is killed), -2 if the stand-in
+// failed.
+int status_of_orphaned_worker(const Orphaning& how, std::chrono::milliseconds patience) {
   prctl(PR_SET_CHILD_SUBREAPER, 1);
   int fds[2];
   if (pipe(fds) != 0) return -2;
   const pid_t parent = fork();
   if (parent == 0) {
     close(fds[0]);
-    auto* worker = new ChildWorker(test_serve, {timeout}, "test worker");  // never ended: the parent dies
-    worker->call("a");
+    if (how.block_sigalrm) {
+      sigset_t alrm;
+      sigemptyset(&alrm);
+      sigaddset(&alrm, SIGALRM);
+      pthread_sigmask(SIG_BLOCK, &alrm, nullptr);
+    }
+    const ChildWorker::Serve serve = how.slow_start ? ChildWorker::Serve([](WorkerChannel& c) {
+      std::this_thread::sleep_for(60s);
+      test_serve(c);
+    })
+                                                    : ChildWorker::Serve(test_serve);
+    auto* worker = new ChildWorker(serve, {how.timeout}, "test worker");  // never ended: the parent dies
+    if (!how.slow_start) worker->call("a");
     const pid_t pid = worker->pid();
-    if (!busy_with.empty()) {
-      std::thread([worker, busy_with] { worker->call(busy_with); }).detach();
+    if (!how.busy_with.empty()) {
+      std::thread([worker, request = how.busy_with] { worker->call(request); }).detach();
       std::this_thread::sleep_for(100ms);  // the request is in the worker's hands
     }
     (void)!write(fds[1], &pid, sizeof pid);
@@ -176,34 +192,47 @@ int status_of_orphaned_worker(const std::string& busy_with, std::chrono::millise
   const bool got = read(fds[0], &worker, sizeof worker) == sizeof worker;
   close(fds[0]);
   waitpid(parent, nullptr, 0);
-  if (!got) return -2;
-  const auto deadline = std::chrono::steady_clock::now() + patience;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(worker, &status, WNOHANG) == worker) return status;
-    std::this_thread::sleep_for(5ms);
-  }
-  kill(worker, SIGKILL);
-  waitpid(worker, nullptr, 0);
-  return -1;
+  const auto collect = [&]() -> int {
+    if (!got) return -2;
+    const auto deadline = std::chrono::steady_clock::now() + patience;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (waitpid(worker, &status, WNOHANG) == worker) return status;
+      std::this_thread::sleep_for(5ms);
+    }
+    kill(worker, SIGKILL);
+    waitpid(worker, nullptr, 0);
+    return -1;
+  };
+  const int status = collect();
+  prctl(PR_SET_CHILD_SUBREAPER, 0);  // the adopted worker is reaped; later tests adopt nothing
+  return status;
 }
 
 TEST(ChildWorker, AnIdleWorkerEndsWhenItsParentDies) {
   // The closed socket is end-of-file for the waiting worker: it returns and exits 0, at once.
-  const int status = status_of_orphaned_worker("", 30s, 5000ms);
+  const int status = status_of_orphaned_worker({}, 5000ms);
   ASSERT_NE(status, -1) << "the worker outlived its parent";
   ASSERT_NE(status, -2) << "the stand-in parent failed";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
 }
 
 TEST(ChildWorker, ABusyWorkerEndsByItsWatchdogWhenItsParentDies) {
-  // "hang" sleeps 60 s; with nobody left to kill it, the alarm (timeout rounded up + 1 s) does.
-  const auto start = std::chrono::steady_clock::now();
-  const int status = status_of_orphaned_worker("hang", 300ms, 10000ms);
-  ASSERT_NE(status, -1) << "the hung worker outlived its parent by 10 s";
-  ASSERT_NE(status, -2) << "the stand-in parent failed";
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) << status;
-  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+  // "hang" sleeps 60 s; with nobody left to kill it, the alarm (timeout rounded up + 1 s) does:
+  // also when the forking thread blocked SIGALRM, and when the hang is in serve's own start.
+  const std::vector<std::pair<std::string, Orphaning>> cases = {
+      {"busy", {"hang", 300ms, false, false}},
+      {"busy, forked by a thread blocking SIGALRM", {"hang", 300ms, true, false}},
+      {"hung before its first request", {"", 300ms, false, true}},
+  };
+  for (const auto& [name, how] : cases) {
+    const auto start = std::chrono::steady_clock::now();
+    const int status = status_of_orphaned_worker(how, 10000ms);
+    ASSERT_NE(status, -1) << name << ": the hung worker outlived its parent by 10 s";
+    ASSERT_NE(status, -2) << name << ": the stand-in parent failed";
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) << name << ": " << status;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 5s) << name;
+  }
 }
 
 std::string labels(const SynthesizedSpeech& s) {
@@ -245,25 +274,69 @@ TEST(EspeakWorker, AnswersDoNotDependOnEarlierCalls) {
   EXPECT_NE(used.synthesize(b).audio, first.audio);  // negative control: other text, other audio
 }
 
+// This process's children that were not there before (another test's synthesizer may be alive).
+std::set<pid_t> new_children(const std::set<pid_t>& before) {
+  std::set<pid_t> now = children();
+  for (pid_t pid : before) now.erase(pid);
+  return now;
+}
+
 TEST(EspeakWorker, AWorkerKilledWhileIdleIsReplaced) {
   const std::set<pid_t> before = children();
   const EspeakSynthesizer synthesizer;
   const SynthesizedSpeech first = synthesizer.synthesize("Hello world.");
-  std::set<pid_t> now = children();
-  for (pid_t pid : before) now.erase(pid);
-  ASSERT_EQ(now.size(), 1u);
-  const pid_t victim = *now.begin();
-  kill(victim, SIGKILL);  // as the out-of-memory killer or an operator would
-  // Wait until it can be reaped, without reaping it (WNOWAIT), so the next call finds it ended.
-  // (Its /proc state shows Z a little earlier under AddressSanitizer, whose threads die after.)
-  for (int k = 0; k < 10000; ++k) {
-    siginfo_t info{};
-    if (waitid(P_PID, static_cast<id_t>(victim), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == victim) break;
-    std::this_thread::sleep_for(1ms);
+  for (int round = 0; round < 3; ++round) {
+    const std::set<pid_t> workers = new_children(before);
+    ASSERT_EQ(workers.size(), 1u);
+    const pid_t victim = *workers.begin();
+    // As the out-of-memory killer or an operator would, right before the call: the dying
+    // worker cannot be reaped yet (ended_while_idle misses it), so the call itself sees it end,
+    // and tries once more on a new worker.
+    kill(victim, SIGKILL);
+    const SynthesizedSpeech again = synthesizer.synthesize("Hello world.");
+    EXPECT_EQ(again.audio, first.audio) << round;
+    EXPECT_TRUE(gone(victim)) << round;
   }
-  const SynthesizedSpeech second = synthesizer.synthesize("Hello world.");
-  EXPECT_EQ(second.audio, first.audio);
-  EXPECT_TRUE(gone(victim));
+}
+
+TEST(EspeakWorker, AStoppedWorkerIsKilledAtTheBackstopAndNamesTheText) {
+  EspeakOptions options;
+  options.timeout = 200ms;
+  const std::set<pid_t> before = children();
+  const EspeakSynthesizer synthesizer(options);
+  const std::set<pid_t> workers = new_children(before);
+  ASSERT_EQ(workers.size(), 1u);
+  const pid_t stopped = *workers.begin();
+  kill(stopped, SIGSTOP);  // alive but never answering: the worker's own deadline cannot help
+  const std::string message = likeness::test::error_message([&] { synthesizer.synthesize("Hello world."); });
+  EXPECT_EQ(message, "eSpeak NG (voice en-us) on \"Hello world.\": the worker process: did not finish within 5200 ms (killed)");
+  EXPECT_TRUE(gone(stopped));
+  EXPECT_FALSE(synthesizer.synthesize("Hello world.").timing.phones.empty());  // a new worker
+}
+
+TEST(EspeakWorker, WorksWhenTheCallerIgnoresSigchld) {
+  // A worker inherits the caller's dispositions; an ignored SIGCHLD would make its waitpid on
+  // the grandchild fail ("lost the child process").
+  struct sigaction ignore {}, saved{};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGCHLD, &ignore, &saved);
+  std::string failure;
+  try {
+    const EspeakSynthesizer synthesizer;
+    for (int k = 0; k < 2; ++k)
+      if (synthesizer.synthesize("Hello world.").timing.phones.empty()) failure = "no phones";
+  } catch (const Error& e) {
+    failure = e.what();
+  }
+  sigaction(SIGCHLD, &saved, nullptr);
+  EXPECT_EQ(failure, "");
+}
+
+TEST(EspeakWorker, AMovedFromSynthesizerIsAClearError) {
+  EspeakSynthesizer a;
+  const EspeakSynthesizer b = std::move(a);
+  EXPECT_FALSE(b.synthesize("Hi.").timing.phones.empty());
+  EXPECT_ERROR_CONTAINS(a.synthesize("Hi."), "was moved from");  // NOLINT(bugprone-use-after-move): the point
 }
 
 TEST(EspeakWorker, AHungCallEndsOnlyItsGrandchild) {
@@ -277,14 +350,10 @@ TEST(EspeakWorker, AHungCallEndsOnlyItsGrandchild) {
   std::string text;
   for (int k = 0; k < 20; ++k) text += "Sentence " + std::to_string(k) + " is about a photograph. ";
   for (int call = 0; call < 2; ++call) {
-    try {
-      synthesizer.synthesize(text);
-      ADD_FAILURE() << "call " << call << " finished within 1 ms";
-    } catch (const Error& e) {
-      const std::string message = e.what();
-      EXPECT_EQ(message.rfind("eSpeak NG (voice en-us) on \"Sentence 0 is about", 0), 0u) << message;
-      EXPECT_NE(message.find("did not finish within 1 ms (killed)"), std::string::npos) << message;
-    }
+    const std::string message =
+        likeness::test::error_message([&] { synthesizer.synthesize(text); }, "a call of 1 ms at most");
+    EXPECT_EQ(message.rfind("eSpeak NG (voice en-us) on \"Sentence 0 is about", 0), 0u) << message;
+    EXPECT_NE(message.find("did not finish within 1 ms (killed)"), std::string::npos) << message;
     std::set<pid_t> now = children();
     for (pid_t pid : before) now.erase(pid);
     EXPECT_EQ(now, workers) << "call " << call << ": the worker should have outlived its grandchild";
