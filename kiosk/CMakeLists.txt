@@ -8,8 +8,8 @@ target_link_libraries(likeness_app PUBLIC engine avatar_mesh avatar_motion avata
 # What the avatar says, from text or from a recording (app/utterance.h).
 add_library(likeness_utterance app/utterance.cpp)
 target_include_directories(likeness_utterance PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(likeness_utterance PUBLIC avatar_audio avatar_speech
-                      PRIVATE avatar_speech_espeak avatar_speech_sphinx likeness_warnings)
+target_link_libraries(likeness_utterance PUBLIC avatar_audio avatar_speech avatar_speech_espeak
+                      PRIVATE avatar_speech_sphinx likeness_warnings)
 
 # The photo avatar package as the renderer's parts (app/photo_avatar.h).
 add_library(likeness_photo_app app/photo_avatar.cpp)

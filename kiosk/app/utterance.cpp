@@ -8,12 +8,20 @@
 namespace likeness::app {
 namespace {
 
-Utterance from_text(const UtteranceRequest& r) {
-  const std::string text = r.text_file.empty() ? r.text : read_file(r.text_file);
+speech::EspeakOptions espeak_options(const UtteranceRequest& r) {
   speech::EspeakOptions options;
   options.voice = r.voice;
   options.words_per_minute = r.words_per_minute;
-  speech::SynthesizedSpeech said = speech::EspeakSynthesizer(options).synthesize(text);
+  return options;
+}
+
+Utterance from_text(const UtteranceRequest& r, const speech::EspeakSynthesizer* started) {
+  const std::string text = r.text_file.empty() ? r.text : read_file(r.text_file);
+  const speech::EspeakOptions options = espeak_options(r);
+  const bool usable = started && started->options().voice == options.voice &&
+                      started->options().words_per_minute == options.words_per_minute;
+  speech::SynthesizedSpeech said =
+      usable ? started->synthesize(text) : speech::EspeakSynthesizer(options).synthesize(text);
   if (said.timing.phones.empty()) throw Error("the text has nothing to say (it is empty or only spaces)");
   return {{std::move(said.audio), said.sample_rate}, std::move(said.timing), std::move(said.warnings)};
 }
@@ -30,11 +38,16 @@ Utterance from_recording(const UtteranceRequest& r) {
 
 }  // namespace
 
-Utterance make_utterance(const UtteranceRequest& request) {
+std::optional<speech::EspeakSynthesizer> start_text_speech(const UtteranceRequest& request) {
+  if (!request.audio.empty() || (request.text.empty() && request.text_file.empty())) return std::nullopt;
+  return std::make_optional<speech::EspeakSynthesizer>(espeak_options(request));
+}
+
+Utterance make_utterance(const UtteranceRequest& request, const speech::EspeakSynthesizer* text) {
   const int given = int(!request.text.empty()) + int(!request.text_file.empty()) + int(!request.audio.empty());
   if (given == 0) throw Error("nothing to say: give --text, --text-file or --audio");
   if (given > 1) throw Error("give only one of --text, --text-file and --audio");
-  return request.audio.empty() ? from_text(request) : from_recording(request);
+  return request.audio.empty() ? from_text(request, text) : from_recording(request);
 }
 
 }  // namespace likeness::app

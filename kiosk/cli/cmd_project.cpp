@@ -171,6 +171,8 @@ void add_project_command(CLI::App& app) {
   cmd->callback([o] {
     if (o->png_dir.empty() && o->output.empty() && !o->window)
       throw Error("nowhere to put the result: give -o OUT.png, --png-dir DIR and/or --window");
+    // eSpeak's worker first, while this process is small (app::start_text_speech says why).
+    const std::optional<speech::EspeakSynthesizer> espeak = app::start_text_speech(o->speech);
     // Every file is checked before the slow steps.
     const calib::Surface surface = calib::load_surface(o->mesh.empty() ? mesh::prototype_mesh_path() : fs::path(o->mesh));
     const calib::Calibration c = calib::load_calibration(o->calibration);
@@ -195,7 +197,7 @@ void add_project_command(CLI::App& app) {
       const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
       const hmm::ModelSet set = hmm::load_model_set(dir.tied());
       o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
-      said = app::make_utterance(o->speech);
+      said = app::make_utterance(o->speech, espeak ? &*espeak : nullptr);
       for (const auto& w : said->warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
       synth::SynthesisOptions synthesis;
       synthesis.fps = o->fps;

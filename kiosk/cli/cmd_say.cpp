@@ -82,13 +82,15 @@ void add_say_command(CLI::App& app) {
   cmd->callback([o] {
     if (o->output.empty() && o->png_dir.empty() && !o->window)
       throw Error("nowhere to put the result: give -o OUT.mp4, --png-dir DIR and/or --window");
+    // eSpeak's worker first, while this process is small (app::start_text_speech says why).
+    const std::optional<speech::EspeakSynthesizer> espeak = app::start_text_speech(o->speech);
     // Everything that can fail on bad files first, before the slow steps.
     const photo::Avatar avatar = photo::load_avatar(o->avatar);
     const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : fs::path(o->model)};
     const hmm::ModelSet set = hmm::load_model_set(dir.tied());
     o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
     choose_size(avatar, *o);
-    const app::Utterance said = app::make_utterance(o->speech);
+    const app::Utterance said = app::make_utterance(o->speech, espeak ? &*espeak : nullptr);
     for (const auto& w : said.warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
 
     synth::SynthesisOptions synthesis;

@@ -43,11 +43,13 @@ void add_synth_command(CLI::App& app) {
   cmd->footer("Examples:\n  likeness synth --text \"Welcome to the museum.\" -o welcome.motion --wav welcome.wav\n"
               "  likeness synth --audio talk.flac --transcript \"bin blue at f two now\" -o talk.motion --lab talk.lab");
   cmd->callback([o] {
+    // eSpeak's worker first, while this process is small (app::start_text_speech says why).
+    const std::optional<speech::EspeakSynthesizer> espeak = app::start_text_speech(o->speech);
     // The model before the (slower) speech step, so a bad model folder fails first.
     const train::ModelDir dir{o->model.empty() ? train::default_model_dir() : std::filesystem::path(o->model)};
     const hmm::ModelSet set = hmm::load_model_set(o->set == "full" ? dir.tied() : dir.monophones());
     o->speech.boundary_corrections = dir.boundary_corrections_if_any().string();
-    const app::Utterance said = app::make_utterance(o->speech);
+    const app::Utterance said = app::make_utterance(o->speech, espeak ? &*espeak : nullptr);
     for (const auto& w : said.warnings) std::fprintf(stderr, "likeness: warning: %s\n", w.c_str());
 
     synth::SynthesisOptions options;

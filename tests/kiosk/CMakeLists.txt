@@ -3,6 +3,11 @@ add_executable(kiosk_window_unit_tests letterbox_test.cpp)
 target_link_libraries(kiosk_window_unit_tests PRIVATE kiosk_window GTest::gtest_main likeness_warnings)
 likeness_discover_tests(kiosk_window_unit_tests LABELS unit)
 
+# kiosk/app/utterance: the text front end started early and then used.
+add_executable(kiosk_utterance_tests utterance_test.cpp)
+target_link_libraries(kiosk_utterance_tests PRIVATE likeness_utterance GTest::gtest_main likeness_warnings)
+likeness_discover_tests(kiosk_utterance_tests LABELS unit cpu)
+
 # kiosk/window on an X display (CI: Xvfb, DISPLAY set by ./run test). One window test at a
 # time per display: a screenshot of a window covered by another test's window would be wrong.
 add_executable(kiosk_window_tests window_test.cpp window_harness.cpp)
