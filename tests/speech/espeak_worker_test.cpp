@@ -147,6 +147,14 @@ TEST(ChildWorker, DestructionLeavesNoChildren) {
   }
 }
 
+// "R", "S", "Z"... from /proc (empty when the process does not exist).
+std::string process_state(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string pid_field, name, state;
+  stat >> pid_field >> name >> state;
+  return state;
+}
+
 struct Orphaning {
   std::string busy_with;  // a request sent from another thread just before the parent dies
   std::chrono::milliseconds timeout{30000};
@@ -179,6 +187,10 @@ int status_of_orphaned_worker(const Orphaning& how, std::chrono::milliseconds pa
                                                     : ChildWorker::Serve(test_serve);
     auto* worker = new ChildWorker(serve, {how.timeout}, "test worker");  // never ended: the parent dies
     if (!how.slow_start) worker->call("a");
+    // A slow start answers nothing to wait for: wait until the worker sleeps in serve, past its
+    // start-up check that its parent is still there (a parent already gone ends it with status 1).
+    for (int k = 0; how.slow_start && k < 5000 && process_state(worker->pid()) != "S"; ++k)
+      std::this_thread::sleep_for(1ms);
     const pid_t pid = worker->pid();
     if (!how.busy_with.empty()) {
       std::thread([worker, request = how.busy_with] { worker->call(request); }).detach();
