@@ -70,6 +70,40 @@ void kill_and_reap(pid_t pid) {
   }
 }
 
+// Forks; the child runs work on fds[1] (child_main) and never returns, the parent keeps fds[0]
+// and gets the child's pid. Closes both ends and throws likeness::Error naming `name` when the
+// fork fails.
+pid_t start_child(const int (&fds)[2], const std::string& name, Orphan orphan, const std::function<void(int)>& work) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    const int err = errno;
+    close(fds[0]);
+    close(fds[1]);
+    throw Error(name + ": cannot start a child process (" + std::strerror(err) + ")");
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    child_main(fds[1], parent, orphan, work);
+  }
+  close(fds[1]);
+  return pid;
+}
+
+enum class Wait { kReady, kTimedOut, kFailed };  // kFailed leaves poll's errno
+
+// Waits until fd is ready for `events` or the deadline passes, across EINTR.
+Wait wait_for(int fd, short events, Clock::time_point deadline) {
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0) return Wait::kTimedOut;
+    pollfd p{fd, events, 0};
+    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
+    if (ready > 0) return Wait::kReady;
+    if (ready < 0 && errno != EINTR) return Wait::kFailed;
+  }
+}
+
 // Frames on a worker's socket: the length as 8 bytes (this machine's order: both ends are the
 // same program), then the bytes.
 std::string frame(std::string_view bytes) {
@@ -131,25 +165,12 @@ ChildWorker::ChildWorker(const Serve& serve, ChildLimits limits, std::string wha
   // instead of a SIGPIPE that would end this process.
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw Error(what_ + ": cannot create a socket pair (" + std::strerror(errno) + ")");
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    const int err = errno;
-    close(fds[0]);
-    close(fds[1]);
-    throw Error(what_ + ": cannot start a child process (" + std::strerror(err) + ")");
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    child_main(fds[1], parent, Orphan::kWatchdog, [&serve, this](int fd) {
-      WorkerChannel channel(fd, limits_.timeout);
-      channel.arm_watchdog();  // serve's own start (before its first next()) is bounded too
-      serve(channel);
-    });
-  }
-  close(fds[1]);
+  pid_ = start_child(fds, what_, Orphan::kWatchdog, [&serve, this](int fd) {
+    WorkerChannel channel(fd, limits_.timeout);
+    channel.arm_watchdog();  // serve's own start (before its first next()) is bounded too
+    serve(channel);
+  });
   fd_ = fds[0];
-  pid_ = pid;
 }
 
 ChildWorker::~ChildWorker() {
@@ -203,22 +224,17 @@ std::string ChildWorker::call(std::string_view request, const std::string& call_
   const std::string& what = call_what.empty() ? what_ : call_what;
   if (pid_ <= 0) throw Error(what + ": the child process has ended (an earlier call failed)");
   const auto deadline = Clock::now() + limits_.timeout;
-  const auto left_ms = [&] {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+  const auto wait = [&](short events) {
+    const Wait w = wait_for(fd_, events, deadline);
+    if (w == Wait::kTimedOut)
+      fail(what, "did not finish within " + std::to_string(limits_.timeout.count()) + " ms (killed)");
+    if (w == Wait::kFailed) fail(what, std::string("poll failed (") + std::strerror(errno) + ")");
   };
-  const std::string timeout_message =
-      "did not finish within " + std::to_string(limits_.timeout.count()) + " ms (killed)";
 
   // Send the whole request; the child reads while we write.
   const std::string out = frame(request);
   for (size_t sent = 0; sent < out.size();) {
-    const auto left = left_ms();
-    if (left <= 0) fail(what, timeout_message);
-    pollfd p{fd_, POLLOUT, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) fail(what, std::string("poll failed (") + std::strerror(errno) + ")");
-    if (ready == 0) continue;
+    wait(POLLOUT);
     const ssize_t n = send(fd_, out.data() + sent, out.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n < 0 && (errno == EPIPE || errno == ECONNRESET)) fail_with_exit_status(what);
@@ -243,13 +259,7 @@ std::string ChildWorker::call(std::string_view request, const std::string& call_
       have_size = true;
       continue;
     }
-    const auto left = left_ms();
-    if (left <= 0) fail(what, timeout_message);
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) fail(what, std::string("poll failed (") + std::strerror(errno) + ")");
-    if (ready == 0) continue;  // the deadline check above ends it
+    wait(POLLIN);
     const ssize_t n = read(fd_, buffer, std::min(sizeof buffer, want));
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && errno == ECONNRESET) fail_with_exit_status(what);
@@ -273,19 +283,7 @@ std::string run_in_child(const std::function<void(int fd)>& work, const ChildLim
   const std::string name(what);
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw Error(name + ": cannot create a pipe (" + std::strerror(errno) + ")");
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    const int err = errno;
-    close(fds[0]);
-    close(fds[1]);
-    throw Error(name + ": cannot start a child process (" + std::strerror(err) + ")");
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    child_main(fds[1], parent, Orphan::kDieWithForkingThread, work);
-  }
-  close(fds[1]);
+  const pid_t pid = start_child(fds, name, Orphan::kDieWithForkingThread, work);
 
   const auto deadline = Clock::now() + limits.timeout;
   const auto fail = [&](const std::string& why) {
@@ -300,13 +298,9 @@ std::string run_in_child(const std::function<void(int fd)>& work, const ChildLim
   std::string answer;
   char buffer[1 << 16];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) fail(timeout_message());
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) fail(std::string("poll failed (") + std::strerror(errno) + ")");
-    if (ready == 0) continue;  // the deadline check above ends it
+    const Wait w = wait_for(fds[0], POLLIN, deadline);
+    if (w == Wait::kTimedOut) fail(timeout_message());
+    if (w == Wait::kFailed) fail(std::string("poll failed (") + std::strerror(errno) + ")");
     const ssize_t n = read(fds[0], buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) fail(std::string("read failed (") + std::strerror(errno) + ")");
