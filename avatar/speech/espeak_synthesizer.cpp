@@ -14,11 +14,6 @@ namespace {
 
 constexpr int kMinRate = 80, kMaxRate = 450;  // espeakRATE_MINIMUM, espeakRATE_MAXIMUM
 
-// A fresh worker after this many calls bounds whatever the worker itself might accumulate in a
-// kiosk that runs for weeks (a precaution: eSpeak's state does not change there, the requests run
-// in grandchildren). The restart costs one fork and eSpeak's start, 20-80 ms.
-constexpr int kCallsPerWorker = 500;
-
 std::string name_of(const std::string& voice) { return "eSpeak NG (voice " + voice + ")"; }
 
 // "eSpeak NG (voice en-us) on "Hello wor…"": errors say which text failed.
@@ -118,7 +113,7 @@ EspeakSynthesizer::Worker EspeakSynthesizer::borrow_worker() const {
 }
 
 void EspeakSynthesizer::return_worker(Worker worker) const {
-  if (++worker.calls >= kCallsPerWorker) return;  // its destructor ends it
+  if (++worker.calls >= options_.calls_per_worker) return;  // its destructor ends it
   const std::lock_guard lock(workers_->mutex);
   workers_->idle.push_back(std::move(worker));
 }
@@ -165,6 +160,7 @@ EspeakSynthesizer::EspeakSynthesizer(EspeakOptions options) : options_(std::move
                          });
   if (bad_voice) throw Error("eSpeak NG voice name '" + options_.voice + "' is not a voice name");
   if (options_.timeout.count() <= 0) throw Error("eSpeak NG timeout must be positive");
+  if (options_.calls_per_worker < 1) throw Error("eSpeak NG calls per worker must be at least 1");
   workers_ = std::make_shared<Workers>();
   speak({});  // starts the first worker: an unknown voice or a missing eSpeak fails here
 }

@@ -41,6 +41,10 @@ struct EspeakOptions {
   std::string voice = "en-us";  // an eSpeak voice name (espeak-ng --voices), e.g. "en", "en-us+f3"
   int words_per_minute = 175;   // eSpeak's rate, 80 to 450
   std::chrono::milliseconds timeout{30000};  // per call; the child is killed after it
+  // A fresh worker process after this many calls: bounds whatever a worker might accumulate in
+  // a kiosk that runs for weeks (a precaution: eSpeak's own state does not change there, the
+  // calls run in grandchildren). The restart costs a fork and eSpeak's start, 20-80 ms.
+  int calls_per_worker = 500;
   EspeakTimingOptions timing;
 };
 
@@ -71,7 +75,7 @@ class EspeakSynthesizer {
   struct Workers;  // the idle ones
   std::vector<EspeakPiece> speak(const std::vector<std::string>& pieces) const;
   Worker borrow_worker() const;             // an idle worker, or a new one
-  void return_worker(Worker worker) const;  // back to the idle ones, or ended after kCallsPerWorker
+  void return_worker(Worker worker) const;  // back to the idle ones, or ended after calls_per_worker
 
   EspeakOptions options_;
   std::shared_ptr<Workers> workers_;

@@ -270,6 +270,33 @@ TEST(EspeakWorker, OneWorkerServesEveryCall) {
   for (pid_t pid : workers) EXPECT_TRUE(gone(pid)) << "the synthesizer's destructor should end its worker";
 }
 
+TEST(EspeakWorker, AWorkerIsReplacedAfterItsCalls) {
+  EspeakOptions options;
+  options.calls_per_worker = 3;  // the constructor's check is the first call
+  const std::set<pid_t> before = children();
+  std::vector<pid_t> served_by;
+  {
+    const EspeakSynthesizer synthesizer(options);
+    for (int k = 0; k < 5; ++k) {
+      std::set<pid_t> now = children();
+      for (pid_t pid : before) now.erase(pid);
+      served_by.push_back(now.size() == 1 ? *now.begin() : -1);
+      ASSERT_FALSE(synthesizer.synthesize("Hello world.").timing.phones.empty());
+    }
+  }
+  // Calls 1-3 (check, 0, 1) on the first worker, 4-6 (2, 3, 4) on the second; the worker that
+  // served its third call is ended, not kept idle.
+  ASSERT_EQ(served_by.size(), 5u);
+  EXPECT_NE(served_by[0], -1);
+  EXPECT_EQ(served_by[1], served_by[0]);
+  EXPECT_EQ(served_by[2], -1) << "after three calls the first worker should be gone and none idle";
+  EXPECT_TRUE(gone(served_by[0]));
+  EXPECT_NE(served_by[3], -1);
+  EXPECT_NE(served_by[3], served_by[0]);
+  EXPECT_EQ(served_by[4], served_by[3]);
+  EXPECT_ERROR_CONTAINS(EspeakSynthesizer(EspeakOptions{.calls_per_worker = 0}), "calls per worker must be at least 1");
+}
+
 TEST(EspeakWorker, AnswersDoNotDependOnEarlierCalls) {
   // The worker's eSpeak has said other things before; a fresh synthesizer has not.
   const EspeakSynthesizer used;
