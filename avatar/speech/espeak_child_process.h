@@ -64,7 +64,7 @@ class ChildEnded : public Error {
 // pays for one fork and one start of the untrusted code instead of one per call. The fork's other
 // cost is the parent's: every page it writes afterwards is copied once (copy-on-write), which a
 // fork per call paid again after every call (measured: motion synthesis right after a per-call
-// eSpeak fork took 3 to 9 times as long as the same synthesis again).
+// eSpeak fork took 1.2-3.7 ms per GRID sentence, the same synthesis again 0.34-0.43 ms).
 //
 // serve(channel) runs in the child (same rules as run_in_child's work); it reads requests with
 // channel.next() until that gives nullopt and answers each one. Returning ends the child with 0,

@@ -10,7 +10,7 @@
 // the grandchild, and every call says the same as a fresh eSpeak would. This process forks once
 // per worker instead of once per call: a fork makes every page this process writes afterwards
 // fault and copy once, which a fork per call paid again after each call (measured in eval:
-// motion synthesis just after a per-call fork took 3 to 9 times as long). The constructor starts
+// motion synthesis just after a per-call fork took 1.2-3.7 ms, again 0.34-0.43 ms). The constructor starts
 // the first worker (20-80 ms: a fork and eSpeak's start); synthesize() borrows an idle one and
 // may run on several threads at once (a call that finds none idle starts another). A worker that
 // ends without answering (killed from outside) is replaced and the call tried once more. Copies
