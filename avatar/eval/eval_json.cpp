@@ -34,6 +34,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   if (!options.acoustic_model.empty()) out["acoustic_model"] = options.acoustic_model.string();
   out["boundary_corrections"] = options.boundary_corrections.empty() ? json(nullptr) : json(options.boundary_corrections.string());
   out["methods"] = report.methods;
+  out["rest"] = report.rest;
   out["threads"] = report.threads;
   out["created"] = utc_now();
 
@@ -79,6 +80,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
                      {"frames", c.frames},
                      {"synth_frames", c.synth_frames},
                      {"rest_frame", c.rest_frame},
+                     {"rest_neutralised", c.rest_neutralised},
                      {"phones", c.phones},
                      {"bilabial_segments", c.bilabial_segments},
                      {"word_boundary_errors_ms", c.word_boundary_errors_ms},

@@ -15,7 +15,9 @@
 #include "avatar/hmm/model_file.h"
 #include "avatar/speech/espeak_synthesizer.h"
 #include "avatar/synth/synthesize.h"
+#include "avatar/train/model_dir.h"
 #include "avatar/train/model_files.h"
+#include "avatar/train/rest_offset.h"
 
 namespace likeness::eval {
 namespace {
@@ -31,6 +33,7 @@ struct Models {
   train::LandmarkModel landmarks;
   std::optional<hmm::ModelSet> monophones, tied;
   std::optional<VisemeTargets> visemes;
+  std::optional<train::RestOffsetModel> rest_offset;
 };
 
 bool wants(const std::vector<std::string>& methods, const std::string& m) {
@@ -49,6 +52,13 @@ Models load_models(const EvalOptions& options) {
   if (wants(options.methods, "full") || options.text_path)
     models.tied = hmm::load_model_set(options.model_dir / "hmm_tied.txt", dim);
   if (wants(options.methods, "viseme")) models.visemes.emplace(*models.monophones, modes);
+  const fs::path rest_offset = train::ModelDir{options.model_dir}.rest_offset();
+  if (options.neutralise_rest && fs::exists(rest_offset)) {
+    models.rest_offset = train::load_rest_offset(rest_offset);
+    if (models.rest_offset->modes() != modes)
+      throw Error(rest_offset.string() + ": " + std::to_string(models.rest_offset->modes()) + " modes, " +
+                  landmarks.string() + " has " + std::to_string(modes));
+  }
   return models;
 }
 
@@ -121,6 +131,17 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
       const double cpu_start = thread_cpu_seconds();
       alphas[method] = synth::synthesize_motion(set, speech.timing, synthesis_options(real.fps)).alphas;
       if (method == "full") full_seconds = seconds_since(start), full_cpu_seconds = thread_cpu_seconds() - cpu_start;
+    }
+  }
+  if (models.rest_offset) {
+    const auto offset = train::predict_rest_offset(
+        *models.rest_offset, train::photo_coordinates(models.landmarks, real.shapes[size_t(real.rest_frame)]));
+    if (offset) {
+      for (auto& [method, a] : alphas)
+        if (method != "oracle") a.rowwise() += offset->transpose();
+      out.rest_neutralised = true;
+    } else {
+      out.notes.push_back("the first frame is outside the training photographs' range: rest left as tracked");
     }
   }
   for (const auto& [method, a] : alphas) {
@@ -245,6 +266,7 @@ EvalReport run_eval(const EvalOptions& options) {
   // After the folder (a wrong folder fails at once), before tracking (a wrong model folder
   // does not wait for it).
   const Models models = load_models(options);
+  report.rest = models.rest_offset ? "neutralised" : "photograph";
 
   // Tracks (from the cache where it is fresh).
   std::vector<capture::ClipJob> jobs;

@@ -64,6 +64,10 @@ struct EvalOptions {
   std::filesystem::path boundary_corrections;  // the aligner's (for the report only); empty: none
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
   bool series = false;         // keep per-frame apertures and the phone timing in the report
+  // Undo the photograph's passing expression with MODEL/rest_offset.txt (train/rest_offset.h)
+  // when the file is there; false (`--rest photograph`): every method moves from the first frame
+  // exactly as tracked. Applies to every method but oracle.
+  bool neutralise_rest = true;
   ScoreOptions score;
   std::function<void(const std::string&)> log = [](const std::string&) {};
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
@@ -75,6 +79,7 @@ struct ClipEval {
   int frames = 0;           // real track
   int synth_frames = 0;     // synthesized
   int rest_frame = 0;
+  bool rest_neutralised = false;  // the rest offset was applied to this clip's methods
   int phones = 0, bilabial_segments = 0;
   std::map<std::string, MethodScore> methods;
   std::vector<double> word_boundary_errors_ms;  // |start| and |end| differences, per word
@@ -114,6 +119,7 @@ struct EvalReport {
   std::vector<SkippedClip> skipped;   // with reasons, in id order
   EvalSummary summary;
   std::string timing_name;
+  std::string rest;  // "photograph" or "neutralised" (the rest offset model was loaded)
   std::vector<std::string> methods;
   unsigned threads = 0;
   size_t tracked_from_cache = 0;

@@ -13,6 +13,8 @@ struct ModelDir {
   std::filesystem::path tied() const { return dir / "hmm_tied.txt"; }         // likeness-hmm 2
   // likeness-boundary-corrections 1 (speech/boundary_corrections.h); optional
   std::filesystem::path boundary_corrections() const { return dir / "boundary_corrections.txt"; }
+  // likeness-rest-offset 1 (train/rest_offset.h); optional, used by eval for the training speaker
+  std::filesystem::path rest_offset() const { return dir / "rest_offset.txt"; }
   // That file where the folder has one (models trained before it existed have none), else empty.
   std::filesystem::path boundary_corrections_if_any() const {
     // A folder of that name is passed on too, so that loading it names the problem.

@@ -145,4 +145,53 @@ std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path) {
   return clips;
 }
 
+void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& path) {
+  std::ostringstream out;
+  out.precision(10);
+  const Eigen::Index n = m.modes();
+  out << "likeness-rest-offset 1\nmodes " << n << "\nmax_z " << m.max_z << "\nphoto_mean";
+  for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_mean[k];
+  out << "\nphoto_sd";
+  for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_sd[k];
+  out << "\nweights\n";
+  for (Eigen::Index i = 0; i <= n; ++i) {
+    for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.weights(i, k);
+    out << '\n';
+  }
+  save_text(path, out.str());
+}
+
+RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
+  Reader r(read_file(path), path.string());
+  r.magic("likeness-rest-offset");
+  const long n = r.keyed("modes", 1, 136);
+  RestOffsetModel m;
+  const auto keyed_numbers = [&](const char* key, Eigen::VectorXd& out) {
+    auto l = r.line(key);
+    std::string word;
+    if (!(l >> word) || word != key) r.fail(std::string("expected '") + key + " ...'");
+    for (Eigen::Index k = 0; k < out.size(); ++k)
+      if (!(l >> out[k]) || !std::isfinite(out[k]))
+        r.fail(std::string("expected ") + std::to_string(out.size()) + " finite numbers after '" + key + "'");
+  };
+  Eigen::VectorXd z(1);
+  keyed_numbers("max_z", z);
+  if (!(z[0] > 0)) r.fail("max_z must be positive");
+  m.max_z = z[0];
+  m.photo_mean.resize(n);
+  m.photo_sd.resize(n);
+  keyed_numbers("photo_mean", m.photo_mean);
+  keyed_numbers("photo_sd", m.photo_sd);
+  for (long k = 0; k < n; ++k)
+    if (!(m.photo_sd[k] > 0)) r.fail("photo_sd must be positive (mode " + std::to_string(k + 1) + ")");
+  if (r.line("weights").str() != "weights") r.fail("expected 'weights'");
+  m.weights.resize(n + 1, n);
+  for (long i = 0; i <= n; ++i) {
+    Eigen::VectorXd row(n);
+    r.numbers(row, "a row of weights");
+    m.weights.row(i) = row.transpose();
+  }
+  return m;
+}
+
 }  // namespace likeness::train

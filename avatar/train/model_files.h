@@ -14,6 +14,13 @@
 //   modes N
 //   clips C
 //   clip ID FRAMES                C blocks of FRAMES lines of N numbers
+//
+//   likeness-rest-offset 1        the photograph's expression undone (rest_offset.h)
+//   modes N
+//   max_z Z                       photographs beyond Z standard deviations are left as they are
+//   photo_mean m1 ... mN
+//   photo_sd s1 ... sN
+//   weights                       N + 1 lines of N numbers: a row per photo coordinate, then the constant
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "avatar/train/motion_stage.h"
+#include "avatar/train/rest_offset.h"
 
 namespace likeness::train {
 
@@ -33,5 +41,8 @@ struct ClipAlphas {
 };
 void save_alphas(const std::vector<ClipAlphas>& clips, int modes, const std::filesystem::path& path);
 std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path);
+
+void save_rest_offset(const RestOffsetModel& model, const std::filesystem::path& path);
+RestOffsetModel load_rest_offset(const std::filesystem::path& path);
 
 }  // namespace likeness::train

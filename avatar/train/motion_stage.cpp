@@ -15,13 +15,6 @@ using capture::FrameStatus;
 
 constexpr int kRestFrames = 3;
 
-Eigen::Matrix2Xd frame_points(const capture::ClipTrack& track, int f) {
-  const auto p = track.frame(f);
-  Eigen::Matrix2Xd m(2, capture::kPointCount);
-  for (int i = 0; i < capture::kPointCount; ++i) m.col(i) << p[size_t(2 * i)], p[size_t(2 * i + 1)];
-  return m;
-}
-
 bool usable(FrameStatus s) { return s != FrameStatus::kLost; }
 
 // The similarity that puts the eye centres at (-0.5, 0) and (0.5, 0).
@@ -41,6 +34,13 @@ Eigen::VectorXd flatten(const Eigen::Matrix2Xd& s) { return Eigen::Map<const Eig
 
 double LandmarkModel::explained(int k) const {
   return total_variance > 0 ? variances.head(std::min<Eigen::Index>(k, variances.size())).sum() / total_variance : 0.0;
+}
+
+Eigen::Matrix2Xd frame_points(const capture::ClipTrack& track, int f) {
+  const auto p = track.frame(f);
+  Eigen::Matrix2Xd m(2, capture::kPointCount);
+  for (int i = 0; i < capture::kPointCount; ++i) m.col(i) << p[size_t(2 * i)], p[size_t(2 * i + 1)];
+  return m;
 }
 
 Eigen::Matrix2Xd normalise_frame(const Eigen::Matrix2Xd& pixels, const Eigen::Matrix2Xd& reference) {

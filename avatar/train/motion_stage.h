@@ -50,6 +50,9 @@ struct MotionStageResult {
   size_t frames_used = 0;
 };
 
+// Frame f of a track as 2 x 68 pixels.
+Eigen::Matrix2Xd frame_points(const capture::ClipTrack& track, int f);
+
 // Normalises one frame (2 x 68 pixels) onto `reference` by its stable points.
 Eigen::Matrix2Xd normalise_frame(const Eigen::Matrix2Xd& pixels, const Eigen::Matrix2Xd& reference);
 

@@ -21,6 +21,7 @@
 #include "avatar/train/phone_stage.h"
 #include "avatar/train/report_logs.h"
 #include "avatar/train/report_stage.h"
+#include "avatar/train/rest_stage.h"
 #include "avatar/hmm/model_file.h"
 #include "avatar/speech/lexicon.h"
 
@@ -249,6 +250,64 @@ TrainReport run_training(const TrainOptions& options) {
       report.dev_tied_ll = hmm.dev_tied_ll;
     }
     timer.end("hmm", up_to_date);
+  }
+  // Stage rest: the rest offset model from the training clips (rest_stage.h).
+  if (wants(options, "rest")) {
+    const ModelDir model{options.model_dir};
+    const fs::path alphas_path = work / "alphas.txt";
+    const fs::path corrections_path = model.boundary_corrections();
+    timer.begin();
+    std::vector<fs::path> rest_inputs{alphas_path, model.tied(), model.landmarks(), corrections_path};
+    for (const auto& c : corpus.clips) rest_inputs.push_back(phones_dir / (c.id + ".phones"));
+    const bool up_to_date = fresh({model.rest_offset()}, rest_inputs);
+    if (up_to_date) {
+      options.log("rest: outputs are up to date, skipped");
+      report.skipped_stages.push_back("rest");
+    } else {
+      for (const auto& f : {alphas_path, model.tied(), model.landmarks()})
+        if (!fs::exists(f)) throw Error("rest stage needs " + f.string() + " (the motion and hmm stages)");
+      const LandmarkModel landmarks = load_landmark_model(model.landmarks());
+      const int modes = int(landmarks.modes.cols());
+      const hmm::ModelSet tied = hmm::load_model_set(model.tied(), 3 * modes);
+      std::optional<speech::BoundaryCorrections> corrections;
+      if (fs::exists(corrections_path)) corrections = speech::BoundaryCorrections::load(corrections_path);
+      std::set<std::string> known;
+      for (const auto& c : corpus.clips) known.insert(c.id);
+      // The hmm stage's clip order and split: the motion stage's clips that are in the corpus.
+      std::vector<RestClip> clips;
+      size_t index = 0;
+      for (auto& a : load_alphas(alphas_path)) {
+        if (!known.count(a.id)) continue;
+        const bool dev = is_dev_clip(options.hmm, index++);
+        const fs::path phone_file = phones_dir / (a.id + ".phones");
+        const fs::path track_file = tracks_dir / (a.id + ".track");
+        if (dev || !fs::exists(phone_file) || !fs::exists(track_file)) continue;
+        try {
+          AlignedPhones aligned = load_phone_file(phone_file);
+          if (corrections && !aligned.words.empty()) corrections->apply(aligned.timing, aligned.words);
+          const capture::ClipTrack track = capture::load_track(track_file);
+          RestClip clip{a.id, std::move(a.alphas), -1, {}, std::move(aligned.timing)};
+          for (int f = 0; f < track.frame_count() && clip.photo_frame < 0; ++f)
+            if (track.status[size_t(f)] != capture::FrameStatus::kLost) clip.photo_frame = f;
+          if (clip.photo_frame < 0) continue;
+          clip.photo_shape = normalise_frame(frame_points(track, clip.photo_frame), landmarks.reference);
+          clips.push_back(std::move(clip));
+        } catch (const Error& e) {
+          options.log(std::string("warning: rest: ") + a.id + " left out: " + e.what());
+        }
+      }
+      if (clips.size() < size_t(modes) + 2) {
+        // Too few to fit (a video-only run has no phones): no table, and none left from other models.
+        options.log("rest: " + std::to_string(clips.size()) + " training clips with phones and a track, " +
+                    std::to_string(modes + 2) + " needed: " + model.rest_offset().string() + " not written");
+        if (fs::remove(model.rest_offset())) options.log("rest: removed the one from earlier models");
+      } else {
+        const RestStageResult rest = run_rest_stage(clips, tied, landmarks, 25.0, options.log);
+        save_rest_offset(rest.model, model.rest_offset());
+        report.rest_clips = rest.clips;
+      }
+    }
+    timer.end("rest", up_to_date);
   }
   // Stage report: from the files the stages above left, so it also runs by itself.
   if (wants(options, "report")) {

@@ -19,6 +19,7 @@ struct EvalCli {
   std::filesystem::path ids_file;
   std::string split = "all";
   std::string timing = "aligner";
+  std::string rest = "neutralised";
   std::filesystem::path acoustic_adaptation;
   std::filesystem::path acoustic_model;
   bool no_text = false;
@@ -86,6 +87,10 @@ void add_eval_command(CLI::App& app) {
   // corrected phones, so synthesis must see boundaries placed the same way.
   cmd->add_flag("--no-boundary-corrections", cli->no_boundary_corrections,
                 "Ignore the model folder's boundary_corrections.txt (the aligner's word boundaries as decoded)");
+  cmd->add_option("--rest", cli->rest,
+                  "neutralised: undo the first frame's passing expression with the model folder's rest_offset.txt "
+                  "(trained on the same speaker; docs/evaluation.md); photograph: move from the first frame as tracked")
+      ->capture_default_str()->check(CLI::IsMember({"neutralised", "photograph"}));
   cmd->add_flag("--series", o.series, "Also write per-frame inner-lip apertures and each clip's phone timing");
   cmd->footer("Example: likeness eval --data ../shared/data/grid-s1 --model avatar/models/grid-s1 --split dev "
               "--json out/eval-dev.json");
@@ -99,6 +104,7 @@ void add_eval_command(CLI::App& app) {
     options.split = cli->split == "dev" ? eval::Split::kDev : cli->split == "train" ? eval::Split::kTrain : eval::Split::kAll;
     if (options.work_dir.empty()) options.work_dir = json_dir / "eval-work";
     options.text_path = !cli->no_text;
+    options.neutralise_rest = cli->rest == "neutralised";
     options.timing_name = cli->timing;
     if ((!cli->acoustic_adaptation.empty() || !cli->acoustic_model.empty()) && cli->timing != "aligner")
       throw Error("--acoustic-adaptation and --acoustic-model change the aligner: they need --timing aligner");

@@ -19,7 +19,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--modes", options->modes, "Number of motion modes N")->capture_default_str()->check(CLI::Range(1, 16));
   cmd->add_option("--threads", options->threads, "Worker threads for tracking (0: all cores)");
   cmd->add_option("--stages", options->stages, "Stages to run, in order")->delimiter(',')->capture_default_str()
-      ->check(CLI::IsMember({"track", "motion", "phones", "hmm", "report"}));
+      ->check(CLI::IsMember({"track", "motion", "phones", "hmm", "rest", "report"}));
   cmd->add_option("--tree-min-gain", options->hmm.tree_min_gain,
                   "Tree clustering: least log-likelihood gain of a split, per video frame (docs/training.md)")
       ->capture_default_str()->check(CLI::PositiveNumber);

@@ -93,6 +93,21 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   // The aligner finds GRID's words near the corpus' boundaries (data.md: median about 10 ms).
   EXPECT_LT(s["align_word_median_ms"].get<double>(), 40.0);
 
+  // The committed models carry a rest offset for this speaker: every clip's photograph is
+  // neutralised (train/rest_offset.h).
+  EXPECT_EQ(j["rest"], "neutralised");
+  for (const auto& c : j["clips"]) EXPECT_TRUE(c["rest_neutralised"].get<bool>()) << c["id"];
+
+  // The same clips moving from the first frame as tracked: every method's alphas lose the same
+  // constant per clip, so the aperture's r barely moves while the mouth error changes.
+  EvalOptions photograph = options;
+  photograph.neutralise_rest = false;
+  const nlohmann::json p = report_json(run_eval(photograph), photograph);
+  EXPECT_EQ(p["rest"], "photograph");
+  for (const auto& c : p["clips"]) EXPECT_FALSE(c["rest_neutralised"].get<bool>()) << c["id"];
+  EXPECT_NE(p["summary"]["full"]["mouth_rmse_iod"].get<double>(), s["full"]["mouth_rmse_iod"].get<double>());
+  EXPECT_NEAR(p["summary"]["full"]["aperture_r"].get<double>(), s["full"]["aperture_r"].get<double>(), 0.02);
+
   for (const auto& c : j["clips"]) {
     EXPECT_EQ(c["frames"].get<int>(), 75) << c["id"];
     EXPECT_NEAR(c["synth_frames"].get<int>(), 75, 1) << c["id"];

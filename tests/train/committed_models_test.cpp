@@ -26,6 +26,19 @@ TEST(CommittedModels, MotionModelHasNineModesAndABlink) {
   EXPECT_LT(landmarks.explained(3), landmarks.explained(9));
 }
 
+TEST(CommittedModels, RestOffsetMatchesTheModesAndTakesTheSpeakersMeanFace) {
+  const LandmarkModel landmarks = load_landmark_model(kModels / "landmarks.txt");
+  const RestOffsetModel rest = load_rest_offset(kModels / "rest_offset.txt");
+  ASSERT_EQ(rest.modes(), 9);
+  // The speaker's mean face is inside the training photographs' range; a face stretched far
+  // along the first mode (another person, or a bad detection) is not.
+  EXPECT_TRUE(predict_rest_offset(rest, photo_coordinates(landmarks, landmarks.reference)));
+  Eigen::Matrix2Xd stretched = landmarks.reference;
+  const Eigen::VectorXd shift = landmarks.modes.col(0) * (rest.photo_mean[0] + 8.0 * rest.photo_sd[0]);
+  stretched += Eigen::Map<const Eigen::Matrix2Xd>(shift.data(), 2, 68);
+  EXPECT_FALSE(predict_rest_offset(rest, photo_coordinates(landmarks, stretched)));
+}
+
 TEST(CommittedModels, TiedSetAnswersForEveryPhoneInAnyContext) {
   const hmm::ModelSet tied = hmm::load_model_set(kModels / "hmm_tied.txt", 27);
   EXPECT_FALSE(tied.trees.empty());

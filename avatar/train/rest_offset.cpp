@@ -1,0 +1,57 @@
+#include "avatar/train/rest_offset.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "avatar/common/error.h"
+
+namespace likeness::train {
+
+Eigen::VectorXd photo_coordinates(const LandmarkModel& model, const Eigen::Matrix2Xd& normalised) {
+  if (normalised.cols() != model.reference.cols())
+    throw Error("rest offset: the shape has " + std::to_string(normalised.cols()) + " points, the model " +
+                std::to_string(model.reference.cols()));
+  const Eigen::Matrix2Xd d = normalised - model.reference;
+  return model.modes.transpose() * Eigen::Map<const Eigen::VectorXd>(d.data(), d.size());
+}
+
+RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, double ridge) {
+  if (samples.empty()) throw Error("rest offset: no training clip");
+  const Eigen::Index n = samples.front().photo.size();
+  if (Eigen::Index(samples.size()) < n + 2)
+    throw Error("rest offset: " + std::to_string(samples.size()) + " training clips for " + std::to_string(n) +
+                " modes (at least " + std::to_string(n + 2) + " needed)");
+  Eigen::MatrixXd x(Eigen::Index(samples.size()), n + 1), y(Eigen::Index(samples.size()), n);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    if (s.photo.size() != n || s.offset.size() != n) throw Error("rest offset: samples of unequal sizes");
+    x.row(Eigen::Index(i)) << s.photo.transpose(), 1.0;
+    y.row(Eigen::Index(i)) = s.offset.transpose();
+  }
+  RestOffsetModel m;
+  m.photo_mean = x.leftCols(n).colwise().mean().transpose();
+  m.photo_sd = ((x.leftCols(n).rowwise() - m.photo_mean.transpose()).array().square().colwise().mean().sqrt())
+                   .transpose();
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (!(m.photo_sd[k] > 0)) throw Error("rest offset: mode " + std::to_string(k + 1) + " does not vary over the photographs");
+  Eigen::MatrixXd normal = x.transpose() * x;
+  // Shrink in units of each coordinate's spread, so the ridge means the same for every mode.
+  for (Eigen::Index k = 0; k < n; ++k) normal(k, k) += ridge * double(samples.size()) * m.photo_sd[k] * m.photo_sd[k];
+  m.weights = normal.ldlt().solve(x.transpose() * y);
+  return m;
+}
+
+std::optional<Eigen::VectorXd> predict_rest_offset(const RestOffsetModel& model, const Eigen::VectorXd& photo) {
+  const Eigen::Index n = model.modes();
+  if (photo.size() != n)
+    throw Error("rest offset: " + std::to_string(photo.size()) + " photo coordinates for a model of " +
+                std::to_string(n) + " modes");
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (!(std::abs(photo[k] - model.photo_mean[k]) <= model.max_z * model.photo_sd[k])) return std::nullopt;
+  Eigen::VectorXd row(n + 1);
+  row << photo, 1.0;
+  return Eigen::VectorXd(model.weights.transpose() * row);
+}
+
+}  // namespace likeness::train

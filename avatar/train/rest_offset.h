@@ -1,0 +1,54 @@
+#pragma once
+// The photograph's passing expression, undone for the speaker the models were trained on.
+//
+// An avatar moves from its photograph: every frame is rest + modes * alpha_t, and the models'
+// alphas are displacements from a face at rest. A single photograph is seldom exactly at rest:
+// the lips are a little parted, the jaw a little low, the tracker's points a little off. In
+// GRID s1 that offset is the largest single error of every method (measured, docs/evaluation.md):
+// the same constant per clip, known, would cut the mouth error in mode space by 30%.
+//
+// The photograph itself tells part of it. Its coordinates in the modes, measured from the speaker's
+// mean face (the landmark model's reference), are the speaker's usual face plus this moment's
+// expression; over the training clips, a linear map from those coordinates to the clip's mean
+// offset (real alphas from the first frame minus what the tied models synthesize for the clip's
+// phones) learns how much of a photograph's deviation is passing and how much stays for the whole
+// clip. Applied, every frame's alphas gain the same predicted offset.
+//
+// Speaker-specific by construction: for another face, the coordinates mix in who the person is,
+// which is not to be undone. So a photograph whose coordinates are far outside the training
+// photographs' range (any mode beyond `max_z` standard deviations) is left as it is, and the
+// avatar built for a new person's photograph does not use this at all (docs/evaluation.md).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "avatar/train/motion_stage.h"
+
+namespace likeness::train {
+
+struct RestOffsetModel {
+  Eigen::MatrixXd weights;    // (N + 1) x N: [photo coordinates, 1] -> the offset of every frame's alphas
+  Eigen::VectorXd photo_mean;  // N: the training photographs' coordinates
+  Eigen::VectorXd photo_sd;    // N, each > 0
+  double max_z = 6.0;
+  int modes() const { return int(weights.cols()); }
+};
+
+// The photograph's coordinates: modes^T (normalised shape - reference), N values.
+Eigen::VectorXd photo_coordinates(const LandmarkModel& model, const Eigen::Matrix2Xd& normalised);
+
+struct RestOffsetSample {
+  Eigen::VectorXd photo;   // photo_coordinates of the clip's first usable frame
+  Eigen::VectorXd offset;  // mean over the clip's usable frames of (real alpha from that frame - synthesized alpha)
+};
+
+// Ridge regression (the constant is not shrunk). Throws likeness::Error with fewer samples than
+// N + 2, or samples of unequal sizes.
+RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, double ridge = 1e-3);
+
+// The offset for a photograph, or nothing when it is outside the training photographs' range.
+std::optional<Eigen::VectorXd> predict_rest_offset(const RestOffsetModel& model, const Eigen::VectorXd& photo);
+
+}  // namespace likeness::train

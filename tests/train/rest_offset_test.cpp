@@ -1,0 +1,136 @@
+// The rest offset model (train/rest_offset.h) on planted samples: a known linear map from the
+// photograph's coordinates to the clip offset is recovered, offsets that do not depend on the
+// photograph give no map (the negative control), photographs outside the training range are
+// refused, and the file round-trips and names what is wrong with a bad one.
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "avatar/common/atomic_file.h"
+#include "avatar/train/model_files.h"
+#include "avatar/train/rest_offset.h"
+#include "tests/support/expect_error.h"
+
+namespace likeness::train {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kModes = 3;
+
+std::vector<RestOffsetSample> planted(const Eigen::MatrixXd& map, const Eigen::VectorXd& constant, double noise,
+                                      int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> photo(0.0, 0.2), jitter(0.0, noise);
+  std::vector<RestOffsetSample> out;
+  for (int i = 0; i < count; ++i) {
+    RestOffsetSample s;
+    s.photo = Eigen::VectorXd::NullaryExpr(kModes, [&] { return photo(rng); });
+    s.offset = map * s.photo + constant + Eigen::VectorXd::NullaryExpr(kModes, [&] { return jitter(rng); });
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Eigen::MatrixXd planted_map() {
+  Eigen::MatrixXd m(kModes, kModes);
+  m << -0.7, 0.1, 0.0,  //
+      0.3, -0.5, 0.2,   //
+      0.0, 0.0, -0.3;
+  return m;
+}
+
+TEST(RestOffset, RecoversAPlantedMapAndConstant) {
+  const Eigen::VectorXd constant = Eigen::Vector3d(0.02, -0.01, 0.005);
+  const RestOffsetModel m = fit_rest_offset(planted(planted_map(), constant, 0.01, 400, 1), 1e-6);
+  ASSERT_EQ(m.modes(), kModes);
+  // weights rows are photo coordinates: the map's transpose, then the constant.
+  EXPECT_LT((m.weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_LT((m.weights.row(kModes).transpose() - constant).cwiseAbs().maxCoeff(), 0.003);
+  const Eigen::VectorXd photo = Eigen::Vector3d(0.1, -0.2, 0.05);
+  const auto predicted = predict_rest_offset(m, photo);
+  ASSERT_TRUE(predicted);
+  EXPECT_LT((*predicted - (planted_map() * photo + constant)).cwiseAbs().maxCoeff(), 0.005);
+}
+
+TEST(RestOffset, OffsetsUnrelatedToThePhotographGiveNoMap) {
+  // Negative control: the same spread of offsets, drawn independently of the photographs.
+  const RestOffsetModel m = fit_rest_offset(planted(Eigen::MatrixXd::Zero(kModes, kModes), Eigen::VectorXd::Zero(kModes),
+                                                    0.1, 400, 2));
+  EXPECT_LT(m.weights.topRows(kModes).cwiseAbs().maxCoeff(), 0.1);  // the planted map's entries reach 0.7
+  const auto predicted = predict_rest_offset(m, Eigen::Vector3d(0.2, 0.2, -0.2));
+  ASSERT_TRUE(predicted);
+  EXPECT_LT(predicted->cwiseAbs().maxCoeff(), 0.03);  // what a 0.1 spread of offsets would give: up to 0.14
+}
+
+TEST(RestOffset, APhotographOutsideTheTrainingRangeIsLeftAlone) {
+  const RestOffsetModel m = fit_rest_offset(planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 200, 3));
+  Eigen::VectorXd photo = m.photo_mean;
+  EXPECT_TRUE(predict_rest_offset(m, photo));
+  photo[1] += (m.max_z - 0.5) * m.photo_sd[1];
+  EXPECT_TRUE(predict_rest_offset(m, photo));
+  photo[1] = m.photo_mean[1] - (m.max_z + 0.5) * m.photo_sd[1];
+  EXPECT_FALSE(predict_rest_offset(m, photo));
+  photo[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(predict_rest_offset(m, photo));
+  EXPECT_ERROR_CONTAINS(predict_rest_offset(m, Eigen::VectorXd::Zero(2)), "2 photo coordinates for a model of 3 modes");
+}
+
+TEST(RestOffset, BadTrainingSetsAreNamed) {
+  EXPECT_ERROR_CONTAINS(fit_rest_offset({}), "no training clip");
+  EXPECT_ERROR_CONTAINS(fit_rest_offset(planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 4, 4)),
+                        "4 training clips for 3 modes (at least 5 needed)");
+  auto samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 20, 5);
+  samples[7].offset = Eigen::VectorXd::Zero(2);
+  EXPECT_ERROR_CONTAINS(fit_rest_offset(samples), "unequal sizes");
+  samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 20, 6);
+  for (auto& s : samples) s.photo[2] = 0.5;
+  EXPECT_ERROR_CONTAINS(fit_rest_offset(samples), "mode 3 does not vary");
+}
+
+TEST(RestOffset, PhotoCoordinatesAreTheModesOfTheDeviationFromTheReference) {
+  LandmarkModel lm;
+  lm.reference = Eigen::Matrix2Xd::Random(2, 68);
+  lm.modes = Eigen::MatrixXd::Zero(136, 2);
+  lm.modes(10, 0) = 1.0;  // point 5, x
+  lm.modes(11, 1) = 1.0;  // point 5, y
+  Eigen::Matrix2Xd shape = lm.reference;
+  EXPECT_LT(photo_coordinates(lm, shape).cwiseAbs().maxCoeff(), 1e-12);
+  shape(0, 5) += 0.3;
+  shape(1, 5) -= 0.1;
+  shape(0, 6) += 0.5;  // not in the modes
+  const Eigen::VectorXd c = photo_coordinates(lm, shape);
+  EXPECT_NEAR(c[0], 0.3, 1e-12);
+  EXPECT_NEAR(c[1], -0.1, 1e-12);
+  EXPECT_ERROR_CONTAINS(photo_coordinates(lm, Eigen::Matrix2Xd::Zero(2, 10)), "10 points, the model 68");
+}
+
+TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "train" / "rest_offset";
+  fs::create_directories(dir);
+  const RestOffsetModel m = fit_rest_offset(planted(planted_map(), Eigen::Vector3d(0.01, 0, 0), 0.01, 50, 7));
+  save_rest_offset(m, dir / "rest_offset.txt");
+  const RestOffsetModel back = load_rest_offset(dir / "rest_offset.txt");
+  EXPECT_LT((back.weights - m.weights).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((back.photo_sd - m.photo_sd).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(back.max_z, m.max_z);
+
+  const std::string good = read_file(dir / "rest_offset.txt");
+  const auto bad = [&](const std::string& text) {
+    std::ofstream(dir / "bad.txt") << text;
+    return dir / "bad.txt";
+  };
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad("likeness-landmarks 1\n")), "not a likeness-rest-offset file");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(good.substr(0, good.find("weights\n") + 8))), "file ends early");
+  std::string text = good;
+  text.replace(text.find("photo_sd ") + 9, 1, "-");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "photo_sd must be positive");
+  text = good;
+  text.replace(text.find("weights\n") + 8, 1, "nan ");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:7: expected 3 finite numbers");
+}
+
+}  // namespace
+}  // namespace likeness::train
