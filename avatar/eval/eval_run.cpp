@@ -94,6 +94,23 @@ std::vector<double> word_boundary_errors(const EvalClip& clip, const std::vector
   return errors;
 }
 
+// The rest offset less its part along the inner-lip opening (the aperture is linear in the
+// alphas: the lower lip's points minus the upper's along the face's down axis). The photograph's
+// lip gap is kept, so lips at rest in the photograph close as far for every p, b and m as
+// without the offset: with the opening neutralised too, the dev clips' full bilabial closure fell
+// from 0.890 to 0.847 (mouth RMSE 0.0223 against 0.0239 with it kept; docs/evaluation.md).
+Eigen::VectorXd keep_lip_opening(const train::LandmarkModel& landmarks, const Eigen::Matrix2Xd& rest,
+                                 Eigen::VectorXd offset) {
+  const auto modes = offset.size();
+  const double at_rest = inner_lip_aperture(rest);
+  Eigen::VectorXd gradient(modes);
+  for (Eigen::Index k = 0; k < modes; ++k)
+    gradient[k] = inner_lip_aperture(train::landmarks_from_alphas(landmarks, rest, Eigen::VectorXd::Unit(modes, k))) -
+                  at_rest;
+  if (gradient.squaredNorm() > 0) offset -= gradient * (gradient.dot(offset) / gradient.squaredNorm());
+  return offset;
+}
+
 // One clip, start to end; throws likeness::Error for a clip to skip.
 ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, const Models& models,
                        TimingSource& source, const speech::EspeakSynthesizer* text, const EvalOptions& options) {
@@ -134,8 +151,9 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
     }
   }
   if (models.rest_offset) {
-    const auto offset = train::predict_rest_offset(
+    auto offset = train::predict_rest_offset(
         *models.rest_offset, train::photo_coordinates(models.landmarks, real.shapes[size_t(real.rest_frame)]));
+    if (offset) *offset = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], *offset);
     if (offset) {
       for (auto& [method, a] : alphas)
         if (method != "oracle") a.rowwise() += offset->transpose();

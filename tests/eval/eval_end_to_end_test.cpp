@@ -99,14 +99,18 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   for (const auto& c : j["clips"]) EXPECT_TRUE(c["rest_neutralised"].get<bool>()) << c["id"];
 
   // The same clips moving from the first frame as tracked: every method's alphas lose the same
-  // constant per clip, so the aperture's r barely moves while the mouth error changes.
+  // constant per clip, which leaves the lip opening alone (keep_lip_opening): the aperture and so
+  // its r and the bilabial closures stay, the mouth error changes.
   EvalOptions photograph = options;
   photograph.neutralise_rest = false;
   const nlohmann::json p = report_json(run_eval(photograph), photograph);
   EXPECT_EQ(p["rest"], "photograph");
   for (const auto& c : p["clips"]) EXPECT_FALSE(c["rest_neutralised"].get<bool>()) << c["id"];
   EXPECT_NE(p["summary"]["full"]["mouth_rmse_iod"].get<double>(), s["full"]["mouth_rmse_iod"].get<double>());
-  EXPECT_NEAR(p["summary"]["full"]["aperture_r"].get<double>(), s["full"]["aperture_r"].get<double>(), 0.02);
+  for (const char* m : {"viseme", "monophone", "full"})
+    EXPECT_NEAR(p["summary"][m]["aperture_r"].get<double>(), s[m]["aperture_r"].get<double>(), 1e-4) << m;
+  for (const char* m : {"static", "viseme", "monophone", "full"})
+    EXPECT_EQ(p["summary"][m]["bilabial_closure"].get<double>(), s[m]["bilabial_closure"].get<double>()) << m;
 
   for (const auto& c : j["clips"]) {
     EXPECT_EQ(c["frames"].get<int>(), 75) << c["id"];
