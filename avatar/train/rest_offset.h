@@ -4,15 +4,16 @@
 // An avatar moves from its photograph: every frame is rest + modes * alpha_t, and the models'
 // alphas are displacements from a face at rest. A single photograph is seldom exactly at rest:
 // the lips are a little parted, the jaw a little low, the tracker's points a little off. In
-// GRID s1 that offset is the largest single error of every method (measured, docs/evaluation.md):
-// the same constant per clip, known, would cut the mouth error in mode space by 30%.
+// GRID s1 about half of the full model's squared error in mode space is one constant per clip
+// (0.230 rms, 0.161 with each clip's best constant; docs/evaluation.md).
 //
 // The photograph itself tells part of it. Its coordinates in the modes, measured from the speaker's
 // mean face (the landmark model's reference), are the speaker's usual face plus this moment's
 // expression; over the training clips, a linear map from those coordinates to the clip's mean
 // offset (real alphas from the first frame minus what the tied models synthesize for the clip's
 // phones) learns how much of a photograph's deviation is passing and how much stays for the whole
-// clip. Applied, every frame's alphas gain the same predicted offset.
+// clip. Applied, every frame's alphas gain the same predicted offset (eval first removes its part
+// along the lip opening, keep_lip_opening in avatar/eval/eval_run.cpp, so closures stay).
 //
 // Speaker-specific by construction: for another face, the coordinates mix in who the person is,
 // which is not to be undone. So a photograph whose coordinates are far outside the training
