@@ -35,8 +35,10 @@ std::string figure(const std::optional<double>& v, const char* format) {
 
 void print_summary(const eval::EvalReport& report) {
   const auto& s = report.summary;
-  std::printf("evaluated %zu clips (%zu skipped), timing: %s\n", report.clips.size(), report.skipped.size(),
-              report.timing_name.c_str());
+  size_t neutralised = 0;
+  for (const auto& c : report.clips) neutralised += c.rest_neutralised ? 1 : 0;
+  std::printf("evaluated %zu clips (%zu skipped), timing: %s, rest: %s (%zu of the clips neutralised)\n",
+              report.clips.size(), report.skipped.size(), report.timing_name.c_str(), report.rest.c_str(), neutralised);
   std::printf("%-10s %15s %11s %17s %16s\n", "method", "mouth_rmse_iod", "aperture_r", "bilabial_closure",
               "aperture_lag_ms");
   for (const auto& name : report.methods) {
