@@ -58,6 +58,9 @@ Models load_models(const EvalOptions& options) {
     if (models.rest_offset->modes() != modes)
       throw Error(rest_offset.string() + ": " + std::to_string(models.rest_offset->modes()) + " modes, " +
                   landmarks.string() + " has " + std::to_string(modes));
+    if (models.rest_offset->fitted_to != train::files_fingerprint(train::ModelDir{options.model_dir}.rest_offset_inputs()))
+      throw Error(rest_offset.string() + " was fitted to other models than this folder's landmarks.txt, hmm_tied.txt "
+                  "and boundary_corrections.txt: run `likeness train --stages rest` again, or evaluate with --rest photograph");
   }
   return models;
 }

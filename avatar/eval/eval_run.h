@@ -65,8 +65,11 @@ struct EvalOptions {
   bool text_path = true;       // also time text -> eSpeak NG -> phones -> motion (text_rtf)
   bool series = false;         // keep per-frame apertures and the phone timing in the report
   // Undo the photograph's passing expression with MODEL/rest_offset.txt (train/rest_offset.h)
-  // when the file is there; false (`--rest photograph`): every method moves from the first frame
-  // exactly as tracked. Applies to every method but oracle.
+  // when the file is there (one fitted to other models than the folder's is an error); false
+  // (`--rest photograph`): every method moves from the first frame exactly as tracked. Applies to
+  // every method but oracle, static included: the avatar's face at rest is the corrected
+  // photograph, whatever drives it, so the methods stay compared like for like. The offset was
+  // fitted on the training split: on `--split train` or `all` it is scored on clips it saw.
   bool neutralise_rest = true;
   ScoreOptions score;
   std::function<void(const std::string&)> log = [](const std::string&) {};

@@ -2,6 +2,7 @@
 // Where a trained model folder keeps its files (written by `likeness train`, read by synthesis,
 // evaluation and the avatar builder), and where the committed models are.
 #include <filesystem>
+#include <vector>
 
 namespace likeness::train {
 
@@ -15,6 +16,8 @@ struct ModelDir {
   std::filesystem::path boundary_corrections() const { return dir / "boundary_corrections.txt"; }
   // likeness-rest-offset 1 (train/rest_offset.h); optional, used by eval for the training speaker
   std::filesystem::path rest_offset() const { return dir / "rest_offset.txt"; }
+  // The files a rest offset is fitted against (its fitted_to fingerprint covers them).
+  std::vector<std::filesystem::path> rest_offset_inputs() const { return {landmarks(), tied(), boundary_corrections()}; }
   // That file where the folder has one (models trained before it existed have none), else empty.
   std::filesystem::path boundary_corrections_if_any() const {
     // A folder of that name is passed on too, so that loading it names the problem.

@@ -1,6 +1,8 @@
 #include "avatar/train/model_files.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <sstream>
 
 #include "avatar/common/atomic_file.h"
@@ -145,6 +147,24 @@ std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path) {
   return clips;
 }
 
+std::string files_fingerprint(const std::vector<std::filesystem::path>& files) {
+  uint64_t hash = 14695981039346656037ull;
+  const auto mix = [&](std::string_view bytes) {
+    for (const char c : bytes) hash = (hash ^ uint8_t(c)) * 1099511628211ull;
+  };
+  for (const auto& f : files) {
+    if (std::filesystem::exists(f)) {
+      mix(read_file(f));
+      mix("\x01file-end");
+    } else {
+      mix("\x02no-file");
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
 void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& path) {
   std::ostringstream out;
   out.precision(10);
@@ -153,7 +173,7 @@ void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& pat
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_mean[k];
   out << "\nphoto_sd";
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_sd[k];
-  out << "\nweights\n";
+  out << "\nfitted_to " << (m.fitted_to.empty() ? "-" : m.fitted_to) << "\nweights\n";
   for (Eigen::Index i = 0; i <= n; ++i) {
     for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.weights(i, k);
     out << '\n';
@@ -184,6 +204,12 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
   keyed_numbers("photo_sd", m.photo_sd);
   for (long k = 0; k < n; ++k)
     if (!(m.photo_sd[k] > 0)) r.fail("photo_sd must be positive (mode " + std::to_string(k + 1) + ")");
+  {
+    auto l = r.line("fitted_to");
+    std::string word;
+    if (!(l >> word >> m.fitted_to) || word != "fitted_to") r.fail("expected 'fitted_to <fingerprint>'");
+    if (m.fitted_to == "-") m.fitted_to.clear();
+  }
   if (r.line("weights").str() != "weights") r.fail("expected 'weights'");
   m.weights.resize(n + 1, n);
   for (long i = 0; i <= n; ++i) {

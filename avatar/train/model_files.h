@@ -20,6 +20,7 @@
 //   max_z Z                       photographs beyond Z standard deviations are left as they are
 //   photo_mean m1 ... mN
 //   photo_sd s1 ... sN
+//   fitted_to HEX                 files_fingerprint of the models it was fitted against
 //   weights                       N + 1 lines of N numbers: a row per photo coordinate, then the constant
 #include <filesystem>
 #include <string>
@@ -41,6 +42,11 @@ struct ClipAlphas {
 };
 void save_alphas(const std::vector<ClipAlphas>& clips, int modes, const std::filesystem::path& path);
 std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path);
+
+// 16 hex digits of a 64-bit FNV-1a hash over the files' contents in order (a missing file
+// counts as a marker of its own, so "no corrections" differs from any table). Throws
+// likeness::Error when a file exists but cannot be read.
+std::string files_fingerprint(const std::vector<std::filesystem::path>& files);
 
 void save_rest_offset(const RestOffsetModel& model, const std::filesystem::path& path);
 RestOffsetModel load_rest_offset(const std::filesystem::path& path);

@@ -142,6 +142,9 @@ TrainReport run_training(const TrainOptions& options) {
       for (int k = 1; k <= options.modes; ++k) report.explained.push_back(motion.landmarks.explained(k));
       motion::save_basis(motion.basis, basis_path);
       save_landmark_model(motion.landmarks, landmarks_path);
+      // A rest offset is fitted to these modes (which may flip sign on retraining): the rest
+      // stage writes a new one; until then there is none.
+      fs::remove(ModelDir{options.model_dir}.rest_offset());
       std::vector<ClipAlphas> alphas;
       for (const auto& c : motion.clips) alphas.push_back({c.id, c.alphas});
       save_alphas(alphas, options.modes, alphas_path);
@@ -239,6 +242,7 @@ TrainReport run_training(const TrainOptions& options) {
       const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
       hmm::save_model_set(hmm.monophones, mono_path);
       hmm::save_model_set(hmm.tied, tied_path);
+      fs::remove(ModelDir{options.model_dir}.rest_offset());  // fitted to the old tied set
       // After the HMMs: an interrupted run never leaves a new table beside old models.
       if (corrections) {
         corrections->save(corrections_path);
@@ -251,63 +255,63 @@ TrainReport run_training(const TrainOptions& options) {
     }
     timer.end("hmm", up_to_date);
   }
-  // Stage rest: the rest offset model from the training clips (rest_stage.h).
+  // Stage rest: the rest offset model from the training clips (rest_stage.h). Always rerun
+  // (about a second): its inputs include the clip set and split, which no file date shows.
   if (wants(options, "rest")) {
     const ModelDir model{options.model_dir};
     const fs::path alphas_path = work / "alphas.txt";
     const fs::path corrections_path = model.boundary_corrections();
     timer.begin();
-    std::vector<fs::path> rest_inputs{alphas_path, model.tied(), model.landmarks(), corrections_path};
-    for (const auto& c : corpus.clips) rest_inputs.push_back(phones_dir / (c.id + ".phones"));
-    const bool up_to_date = fresh({model.rest_offset()}, rest_inputs);
-    if (up_to_date) {
-      options.log("rest: outputs are up to date, skipped");
-      report.skipped_stages.push_back("rest");
-    } else {
-      for (const auto& f : {alphas_path, model.tied(), model.landmarks()})
-        if (!fs::exists(f)) throw Error("rest stage needs " + f.string() + " (the motion and hmm stages)");
-      const LandmarkModel landmarks = load_landmark_model(model.landmarks());
-      const int modes = int(landmarks.modes.cols());
-      const hmm::ModelSet tied = hmm::load_model_set(model.tied(), 3 * modes);
-      std::optional<speech::BoundaryCorrections> corrections;
-      if (fs::exists(corrections_path)) corrections = speech::BoundaryCorrections::load(corrections_path);
-      std::set<std::string> known;
-      for (const auto& c : corpus.clips) known.insert(c.id);
-      // The hmm stage's clip order and split: the motion stage's clips that are in the corpus.
-      std::vector<RestClip> clips;
-      size_t index = 0;
-      for (auto& a : load_alphas(alphas_path)) {
-        if (!known.count(a.id)) continue;
-        const bool dev = is_dev_clip(options.hmm, index++);
-        const fs::path phone_file = phones_dir / (a.id + ".phones");
-        const fs::path track_file = tracks_dir / (a.id + ".track");
-        if (dev || !fs::exists(phone_file) || !fs::exists(track_file)) continue;
-        try {
-          AlignedPhones aligned = load_phone_file(phone_file);
-          if (corrections && !aligned.words.empty()) corrections->apply(aligned.timing, aligned.words);
-          const capture::ClipTrack track = capture::load_track(track_file);
-          RestClip clip{a.id, std::move(a.alphas), -1, {}, std::move(aligned.timing)};
-          for (int f = 0; f < track.frame_count() && clip.photo_frame < 0; ++f)
-            if (track.status[size_t(f)] != capture::FrameStatus::kLost) clip.photo_frame = f;
-          if (clip.photo_frame < 0) continue;
-          clip.photo_shape = normalise_frame(frame_points(track, clip.photo_frame), landmarks.reference);
-          clips.push_back(std::move(clip));
-        } catch (const Error& e) {
-          options.log(std::string("warning: rest: ") + a.id + " left out: " + e.what());
+    for (const auto& f : {alphas_path, model.tied(), model.landmarks()})
+      if (!fs::exists(f)) throw Error("rest stage needs " + f.string() + " (the motion and hmm stages)");
+    const LandmarkModel landmarks = load_landmark_model(model.landmarks());
+    const int modes = int(landmarks.modes.cols());
+    const hmm::ModelSet tied = hmm::load_model_set(model.tied(), 3 * modes);
+    std::optional<speech::BoundaryCorrections> corrections;
+    if (fs::exists(corrections_path)) corrections = speech::BoundaryCorrections::load(corrections_path);
+    std::set<std::string> known;
+    for (const auto& c : corpus.clips) known.insert(c.id);
+    // The hmm stage's clip order and split: the motion stage's clips that are in the corpus.
+    std::vector<RestClip> clips;
+    size_t index = 0;
+    for (auto& a : load_alphas(alphas_path)) {
+      if (!known.count(a.id)) continue;
+      const bool dev = is_dev_clip(options.hmm, index++);
+      const fs::path phone_file = phones_dir / (a.id + ".phones");
+      const fs::path track_file = tracks_dir / (a.id + ".track");
+      if (dev || !fs::exists(phone_file) || !fs::exists(track_file)) continue;
+      try {
+        AlignedPhones aligned = load_phone_file(phone_file);
+        if (corrections && !aligned.words.empty()) corrections->apply(aligned.timing, aligned.words);
+        const capture::ClipTrack track = capture::load_track(track_file);
+        RestClip clip;
+        clip.id = a.id;
+        clip.alphas = std::move(a.alphas);
+        clip.fps = track.fps;
+        clip.phones = std::move(aligned.timing);
+        clip.photo_frame = -1;
+        for (int f = 0; f < track.frame_count(); ++f) {
+          const bool usable = track.status[size_t(f)] != capture::FrameStatus::kLost;
+          clip.usable.push_back(usable);
+          if (usable && clip.photo_frame < 0) clip.photo_frame = f;
         }
-      }
-      if (clips.size() < size_t(modes) + 2) {
-        // Too few to fit (a video-only run has no phones): no table, and none left from other models.
-        options.log("rest: " + std::to_string(clips.size()) + " training clips with phones and a track, " +
-                    std::to_string(modes + 2) + " needed: " + model.rest_offset().string() + " not written");
-        if (fs::remove(model.rest_offset())) options.log("rest: removed the one from earlier models");
-      } else {
-        const RestStageResult rest = run_rest_stage(clips, tied, landmarks, 25.0, options.log);
-        save_rest_offset(rest.model, model.rest_offset());
-        report.rest_clips = rest.clips;
+        if (clip.photo_frame < 0) continue;
+        clip.photo_shape = normalise_frame(frame_points(track, clip.photo_frame), landmarks.reference);
+        clips.push_back(std::move(clip));
+      } catch (const Error& e) {
+        options.log(std::string("warning: rest: ") + a.id + " left out: " + e.what());
       }
     }
-    timer.end("rest", up_to_date);
+    RestStageResult rest = run_rest_stage(clips, tied, landmarks, options.log);
+    if (rest.model) {
+      rest.model->fitted_to = files_fingerprint(model.rest_offset_inputs());
+      save_rest_offset(*rest.model, model.rest_offset());
+      report.rest_clips = rest.clips;
+    } else if (fs::remove(model.rest_offset())) {
+      // Too few clips to fit (a video-only run has none with phones): none left from other models.
+      options.log("rest: removed " + model.rest_offset().string() + " of earlier models");
+    }
+    timer.end("rest", false);
   }
   // Stage report: from the files the stages above left, so it also runs by itself.
   if (wants(options, "report")) {

@@ -26,6 +26,8 @@ RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, do
   for (size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
     if (s.photo.size() != n || s.offset.size() != n) throw Error("rest offset: samples of unequal sizes");
+    if (!s.photo.allFinite() || !s.offset.allFinite())
+      throw Error("rest offset: training sample " + std::to_string(i + 1) + " is not finite");
     x.row(Eigen::Index(i)) << s.photo.transpose(), 1.0;
     y.row(Eigen::Index(i)) = s.offset.transpose();
   }

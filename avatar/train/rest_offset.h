@@ -34,6 +34,10 @@ struct RestOffsetModel {
   Eigen::VectorXd photo_mean;  // N: the training photographs' coordinates
   Eigen::VectorXd photo_sd;    // N, each > 0
   double max_z = 6.0;
+  // What it was fitted against: files_fingerprint (model_files.h) of the model folder's
+  // landmarks, tied set and boundary corrections. A retrained model beside an old offset (PCA
+  // modes can flip sign, states move) would be applied silently; eval refuses a mismatch.
+  std::string fitted_to;
   int modes() const { return int(weights.cols()); }
 };
 
@@ -45,8 +49,9 @@ struct RestOffsetSample {
   Eigen::VectorXd offset;  // mean over the clip's usable frames of (real alpha from that frame - synthesized alpha)
 };
 
-// Ridge regression (the constant is not shrunk). Throws likeness::Error with fewer samples than
-// N + 2, or samples of unequal sizes.
+// Ridge regression on the standardised coordinates (the constant is not shrunk). Throws
+// likeness::Error with fewer samples than N + 2, samples of unequal sizes or not finite, or a
+// mode that does not vary. (rest_stage.h asks for more clips than N + 2 before it fits.)
 RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, double ridge = 1e-3);
 
 // The offset for a photograph, or nothing when it is outside the training photographs' range.

@@ -8,42 +8,60 @@
 #include "avatar/synth/synthesize.h"
 
 namespace likeness::train {
+namespace {
+
+// The clip's mean of (real alphas from the photograph's frame - synthesized), over its usable
+// frames; nothing when no frame is usable or the result is not finite.
+std::optional<Eigen::VectorXd> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
+  const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
+  if (c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) return std::nullopt;
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(c.alphas.cols());
+  int used = 0;
+  for (Eigen::Index f = 0; f < frames; ++f) {
+    if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
+    sum += (c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose();
+    ++used;
+  }
+  if (used == 0 || !sum.allFinite()) return std::nullopt;
+  return Eigen::VectorXd(sum / double(used));
+}
+
+}  // namespace
 
 RestStageResult run_rest_stage(const std::vector<RestClip>& clips, const hmm::ModelSet& tied,
-                               const LandmarkModel& landmarks, double fps,
-                               const std::function<void(const std::string&)>& log) {
+                               const LandmarkModel& landmarks, const std::function<void(const std::string&)>& log) {
   RestStageResult result;
-  synth::SynthesisOptions options;
-  options.fps = fps;
   std::vector<RestOffsetSample> samples;
   for (const RestClip& c : clips) {
-    Eigen::MatrixXd synthesized;
+    synth::SynthesisOptions options;
+    options.fps = c.fps;
+    std::optional<Eigen::VectorXd> offset;
     try {
-      synthesized = synth::synthesize_motion(tied, c.phones, options).alphas;
+      offset = clip_offset(c, synth::synthesize_motion(tied, c.phones, options).alphas);
     } catch (const Error& e) {
       log("warning: rest: " + c.id + " left out: " + e.what());
+    }
+    Eigen::VectorXd photo;
+    if (offset) photo = photo_coordinates(landmarks, c.photo_shape);
+    if (!offset || !photo.allFinite()) {
       ++result.failed;
       continue;
     }
-    const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
-    if (frames < 1 || c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) {
-      ++result.failed;
-      continue;
-    }
-    // The real motion measured from the photograph, as eval measures it.
-    const Eigen::MatrixXd real = c.alphas.topRows(frames).rowwise() - c.alphas.row(c.photo_frame);
-    RestOffsetSample s;
-    s.photo = photo_coordinates(landmarks, c.photo_shape);
-    s.offset = (real - synthesized.topRows(frames)).colwise().mean().transpose();
-    samples.push_back(std::move(s));
+    samples.push_back({std::move(photo), std::move(*offset)});
   }
   result.clips = samples.size();
+  const size_t needed = min_rest_clips(int(landmarks.modes.cols()));
+  if (samples.size() < needed) {
+    log("rest: " + std::to_string(samples.size()) + " training clips with phones and a track, " +
+        std::to_string(needed) + " needed: no rest offset");
+    return result;
+  }
   result.model = fit_rest_offset(samples);
   double before = 0.0, after = 0.0;
   for (const auto& s : samples) {
     before += s.offset.squaredNorm();
-    if (const auto p = predict_rest_offset(result.model, s.photo)) after += (s.offset - *p).squaredNorm();
-    else after += s.offset.squaredNorm();
+    const auto p = predict_rest_offset(*result.model, s.photo);
+    after += p ? (s.offset - *p).squaredNorm() : s.offset.squaredNorm();
   }
   result.rms_before = std::sqrt(before / double(samples.size()));
   result.rms_after = std::sqrt(after / double(samples.size()));

@@ -5,8 +5,11 @@
 // stays a held-out measure): the first usable frame's coordinates in the modes, and the mean over
 // the clip of the real alphas measured from that frame minus the alphas the tied HMMs synthesize
 // for the clip's phones (the phones stage's, with the boundary corrections applied as eval applies
-// them). A ridge regression from the first to the second is the rest offset model.
+// them), over the frames the track has (lost frames left out, as eval leaves them out). A ridge
+// regression from the first to the second is the rest offset model. It runs on every `train`
+// that names it (about a second for 801 clips), so it never lags its inputs or the clip set.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,20 +25,25 @@ namespace likeness::train {
 struct RestClip {
   std::string id;
   Eigen::MatrixXd alphas;        // frames x N, the motion stage's (from the clip's rest frames)
+  std::vector<bool> usable;      // per frame: tracked or interpolated (lost frames are held copies)
+  double fps = 25.0;             // the track's
   int photo_frame = 0;           // the first usable frame of the track
   Eigen::Matrix2Xd photo_shape;  // that frame, normalised as the motion stage normalises
   speech::PhoneTiming phones;    // the clip's phones as synthesis sees them
 };
 
+// Fewer training clips than this and no model is fitted: with N + 2 (the least a fit can take)
+// the 11 clips of a 12-clip run gave dev mouth errors of 0.049 IOD against 0.029 without any
+// offset; 27 clips gave 0.024, as good as 801 (measured, docs/evaluation.md).
+inline size_t min_rest_clips(int modes) { return 3 * size_t(modes + 1); }
+
 struct RestStageResult {
-  RestOffsetModel model;
-  size_t clips = 0, failed = 0;          // used; left out (synthesis refused the timing)
+  std::optional<RestOffsetModel> model;     // none with fewer than min_rest_clips usable clips
+  size_t clips = 0, failed = 0;             // used; left out (synthesis refused, nothing finite)
   double rms_before = 0.0, rms_after = 0.0;  // of the clips' offsets in mode units, fitted
 };
 
-// Throws likeness::Error when too few clips are left for the fit (rest_offset.h).
 RestStageResult run_rest_stage(const std::vector<RestClip>& clips, const hmm::ModelSet& tied,
-                               const LandmarkModel& landmarks, double fps,
-                               const std::function<void(const std::string&)>& log);
+                               const LandmarkModel& landmarks, const std::function<void(const std::string&)>& log);
 
 }  // namespace likeness::train

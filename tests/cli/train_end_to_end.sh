@@ -18,9 +18,11 @@ grep -q "phone segments at 100 fps" "$work/err1" || fail "not trained on phone s
 ls "$work/work/phones" | grep -c '\.phones$' | grep -qx 12 || fail "expected 12 phone files in WORK/phones"
 grep -qx "fps 100" "$work/model/hmm_tied.txt" || fail "the tied set does not record its 100 fps feature rate"
 ls "$work/model" | grep -q '\.tmp$' && fail "temporary file left in the model folder"
-# The rest offset (the photograph's passing expression) fitted on the 11 training clips.
-head -1 "$work/model/rest_offset.txt" | grep -qx "likeness-rest-offset 1" || fail "missing or bad rest_offset.txt"
-grep -q "rest: 11 training clips (0 left out)" "$work/err1" || fail "rest stage: $(grep 'rest:' "$work/err1")"
+# The rest offset (the photograph's passing expression) needs 3 (N + 1) = 30 training clips: from
+# 11 it would do harm (rest_stage.h), so none is written.
+grep -q "rest: 11 training clips with phones and a track, 30 needed: no rest offset" "$work/err1" \
+  || fail "rest stage: $(grep 'rest:' "$work/err1")"
+[ -e "$work/model/rest_offset.txt" ] && fail "a rest offset fitted from 11 clips"
 # Word-boundary corrections learned from the 11 training clips; on those clips they must not make
 # the word boundaries worse (a sign error in the fit would).
 [ -s "$work/model/boundary_corrections.txt" ] || fail "missing boundary_corrections.txt"
@@ -35,7 +37,6 @@ grep -q "12 clips: 12 tracked (12 of all from the cache)" "$work/err2" || fail "
 grep -q "phones: 12 clips aligned (12 from the cache), 0 failed" "$work/err2" || fail "phone alignments were not reused: $(grep phones: "$work/err2")"
 grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
 grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
-grep -q "rest: outputs are up to date, skipped" "$work/err2" || fail "rest stage not skipped"
 
 # Other HMM options on the same inputs retrain (the stage compares its settings, not only times).
 "$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm --tree-min-gain 30 \

@@ -45,5 +45,11 @@ likeness_eval_failure(json_folder_missing "cannot write '/nonexistent/out/x.json
 likeness_eval_failure(bad_id_list "not_ids.txt:1: .* is not a clip id"
   ${_likeness} eval --data ${_out}/empty --model ${_models} --json ${_out}/x.json
   --ids ${CMAKE_CURRENT_SOURCE_DIR}/not_ids.txt)
+# The committed models without their boundary corrections: the rest offset was fitted to other
+# models than the folder now holds, which eval must refuse rather than apply.
+file(COPY ${_models}/ DESTINATION ${_out}/stale_rest_offset PATTERN "boundary_corrections.txt" EXCLUDE
+  PATTERN "report" EXCLUDE)
+likeness_eval_failure(stale_rest_offset "rest_offset.txt was fitted to other models than this folder's"
+  ${_likeness} eval --data ${_out}/one --model ${_out}/stale_rest_offset --json ${_out}/x.json --timing corpus)
 add_test(NAME cli.eval_help COMMAND ${_likeness} eval --help)
 set_tests_properties(cli.eval_help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "--split")

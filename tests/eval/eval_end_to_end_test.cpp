@@ -106,7 +106,10 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   const nlohmann::json p = report_json(run_eval(photograph), photograph);
   EXPECT_EQ(p["rest"], "photograph");
   for (const auto& c : p["clips"]) EXPECT_FALSE(c["rest_neutralised"].get<bool>()) << c["id"];
-  EXPECT_NE(p["summary"]["full"]["mouth_rmse_iod"].get<double>(), s["full"]["mouth_rmse_iod"].get<double>());
+  // And the neutralised mouth is the closer one (measured on these clips: 0.0272 against 0.0323
+  // IOD), which a wrong sign or target would undo.
+  for (const char* m : {"viseme", "monophone", "full"})
+    EXPECT_LT(s[m]["mouth_rmse_iod"].get<double>(), p["summary"][m]["mouth_rmse_iod"].get<double>()) << m;
   for (const char* m : {"viseme", "monophone", "full"})
     EXPECT_NEAR(p["summary"][m]["aperture_r"].get<double>(), s[m]["aperture_r"].get<double>(), 1e-4) << m;
   for (const char* m : {"static", "viseme", "monophone", "full"})

@@ -8,6 +8,7 @@
 #include "avatar/hmm/tree_lookup.h"
 #include "avatar/motion/basis_file.h"
 #include "avatar/speech/phone_set.h"
+#include "avatar/train/model_dir.h"
 #include "avatar/train/model_files.h"
 
 namespace likeness::train {
@@ -30,6 +31,9 @@ TEST(CommittedModels, RestOffsetMatchesTheModesAndTakesTheSpeakersMeanFace) {
   const LandmarkModel landmarks = load_landmark_model(kModels / "landmarks.txt");
   const RestOffsetModel rest = load_rest_offset(kModels / "rest_offset.txt");
   ASSERT_EQ(rest.modes(), 9);
+  // Fitted to the committed landmarks, tied set and corrections (a retrain that forgot the rest
+  // stage would leave a stale one, which eval refuses).
+  EXPECT_EQ(rest.fitted_to, files_fingerprint(ModelDir{kModels}.rest_offset_inputs()));
   // The speaker's mean face is inside the training photographs' range; a face stretched far
   // along the first mode (another person, or a bad detection) is not.
   EXPECT_TRUE(predict_rest_offset(rest, photo_coordinates(landmarks, landmarks.reference)));

@@ -55,6 +55,28 @@ TEST(RestOffset, RecoversAPlantedMapAndConstant) {
   EXPECT_LT((*predicted - (planted_map() * photo + constant)).cwiseAbs().maxCoeff(), 0.005);
 }
 
+TEST(RestOffset, TheDefaultRidgeRecoversModesOfVeryDifferentSpreadsAndAnUnshrunkConstant) {
+  // Spreads 0.01, 0.2 and 1 around a mean far from zero: a ridge not scaled to each mode's spread
+  // would flatten the narrow mode's weights, a shrunk constant would miss the planted one.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const Eigen::Vector3d spread(0.01, 0.2, 1.0), centre(0.5, -0.3, 0.8), constant(0.05, -0.04, 0.03);
+  std::vector<RestOffsetSample> samples;
+  for (int i = 0; i < 300; ++i) {
+    RestOffsetSample s;
+    s.photo = centre + spread.cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+    s.offset = planted_map() * s.photo + constant;
+    samples.push_back(std::move(s));
+  }
+  const RestOffsetModel m = fit_rest_offset(samples);
+  EXPECT_LT((m.weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LT((m.weights.row(kModes).transpose() - constant).cwiseAbs().maxCoeff(), 0.005);
+  for (int k = 0; k < kModes; ++k) {
+    EXPECT_NEAR(m.photo_sd[k], spread[k], 0.1 * spread[k]) << "mode " << k;  // a standard deviation
+    EXPECT_NEAR(m.photo_mean[k], centre[k], 0.2 * spread[k]) << "mode " << k;
+  }
+}
+
 TEST(RestOffset, OffsetsUnrelatedToThePhotographGiveNoMap) {
   // Negative control: the same spread of offsets, drawn independently of the photographs.
   const RestOffsetModel m = fit_rest_offset(planted(Eigen::MatrixXd::Zero(kModes, kModes), Eigen::VectorXd::Zero(kModes),
@@ -88,6 +110,9 @@ TEST(RestOffset, BadTrainingSetsAreNamed) {
   samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 20, 6);
   for (auto& s : samples) s.photo[2] = 0.5;
   EXPECT_ERROR_CONTAINS(fit_rest_offset(samples), "mode 3 does not vary");
+  samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 20, 8);
+  samples[12].offset[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_ERROR_CONTAINS(fit_rest_offset(samples), "training sample 13 is not finite");
 }
 
 TEST(RestOffset, PhotoCoordinatesAreTheModesOfTheDeviationFromTheReference) {
@@ -116,6 +141,11 @@ TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
   EXPECT_LT((back.weights - m.weights).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((back.photo_sd - m.photo_sd).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_EQ(back.max_z, m.max_z);
+  EXPECT_TRUE(back.fitted_to.empty());  // written as "-"
+  RestOffsetModel tagged = m;
+  tagged.fitted_to = "0123456789abcdef";
+  save_rest_offset(tagged, dir / "tagged.txt");
+  EXPECT_EQ(load_rest_offset(dir / "tagged.txt").fitted_to, "0123456789abcdef");
 
   const std::string good = read_file(dir / "rest_offset.txt");
   const auto bad = [&](const std::string& text) {
@@ -129,7 +159,24 @@ TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "photo_sd must be positive");
   text = good;
   text.replace(text.find("weights\n") + 8, 1, "nan ");
-  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:7: expected 3 finite numbers");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:8: expected 3 finite numbers");
+}
+
+TEST(FilesFingerprint, FollowsEveryFilesContentAndItsAbsence) {
+  const fs::path dir = fs::path(LIKENESS_TEST_OUTPUT_DIR) / "train" / "fingerprint";
+  fs::create_directories(dir);
+  std::ofstream(dir / "a.txt") << "one";
+  std::ofstream(dir / "b.txt") << "two";
+  fs::remove(dir / "none.txt");
+  const std::string base = files_fingerprint({dir / "a.txt", dir / "b.txt", dir / "none.txt"});
+  EXPECT_EQ(base.size(), 16u);
+  EXPECT_EQ(files_fingerprint({dir / "a.txt", dir / "b.txt", dir / "none.txt"}), base);
+  EXPECT_NE(files_fingerprint({dir / "b.txt", dir / "a.txt", dir / "none.txt"}), base);  // order counts
+  std::ofstream(dir / "none.txt") << "";
+  EXPECT_NE(files_fingerprint({dir / "a.txt", dir / "b.txt", dir / "none.txt"}), base);  // empty is not absent
+  fs::remove(dir / "none.txt");
+  std::ofstream(dir / "b.txt") << "twO";
+  EXPECT_NE(files_fingerprint({dir / "a.txt", dir / "b.txt", dir / "none.txt"}), base);
 }
 
 }  // namespace
