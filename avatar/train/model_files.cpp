@@ -155,9 +155,9 @@ std::string files_fingerprint(const std::vector<std::filesystem::path>& files) {
   for (const auto& f : files) {
     if (std::filesystem::exists(f)) {
       mix(read_file(f));
-      mix("\x01file-end");
+      mix("\x01" "file-end");
     } else {
-      mix("\x02no-file");
+      mix("\x02" "no-file");
     }
   }
   char hex[17];
@@ -207,7 +207,9 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
   {
     auto l = r.line("fitted_to");
     std::string word;
-    if (!(l >> word >> m.fitted_to) || word != "fitted_to") r.fail("expected 'fitted_to <fingerprint>'");
+    if (!(l >> word >> m.fitted_to) || word != "fitted_to")
+      r.fail("expected 'fitted_to <fingerprint>' (a file from before the fingerprint: run `likeness train "
+             "--stages rest` again, or evaluate with --rest photograph)");
     if (m.fitted_to == "-") m.fitted_to.clear();
   }
   if (r.line("weights").str() != "weights") r.fail("expected 'weights'");

@@ -144,7 +144,8 @@ TrainReport run_training(const TrainOptions& options) {
       save_landmark_model(motion.landmarks, landmarks_path);
       // A rest offset is fitted to these modes (which may flip sign on retraining): the rest
       // stage writes a new one; until then there is none.
-      fs::remove(ModelDir{options.model_dir}.rest_offset());
+      if (fs::remove(ModelDir{options.model_dir}.rest_offset()))
+        options.log("motion: removed rest_offset.txt (fitted to the previous modes)");
       std::vector<ClipAlphas> alphas;
       for (const auto& c : motion.clips) alphas.push_back({c.id, c.alphas});
       save_alphas(alphas, options.modes, alphas_path);
@@ -242,7 +243,8 @@ TrainReport run_training(const TrainOptions& options) {
       const HmmStageResult hmm = run_hmm_stage(clips, lexicon, hmm_options, options.log);
       hmm::save_model_set(hmm.monophones, mono_path);
       hmm::save_model_set(hmm.tied, tied_path);
-      fs::remove(ModelDir{options.model_dir}.rest_offset());  // fitted to the old tied set
+      if (fs::remove(ModelDir{options.model_dir}.rest_offset()))  // fitted to the old tied set
+        options.log("hmm: removed rest_offset.txt (fitted to the previous HMMs)");
       // After the HMMs: an interrupted run never leaves a new table beside old models.
       if (corrections) {
         corrections->save(corrections_path);
@@ -256,7 +258,7 @@ TrainReport run_training(const TrainOptions& options) {
     timer.end("hmm", up_to_date);
   }
   // Stage rest: the rest offset model from the training clips (rest_stage.h). Always rerun
-  // (about a second): its inputs include the clip set and split, which no file date shows.
+  // (1.1 s in a release build): its inputs include the clip set and split, which no file date shows.
   if (wants(options, "rest")) {
     const ModelDir model{options.model_dir};
     const fs::path alphas_path = work / "alphas.txt";

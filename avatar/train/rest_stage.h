@@ -7,7 +7,8 @@
 // for the clip's phones (the phones stage's, with the boundary corrections applied as eval applies
 // them), over the frames the track has (lost frames left out, as eval leaves them out). A ridge
 // regression from the first to the second is the rest offset model. It runs on every `train`
-// that names it (about a second for 801 clips), so it never lags its inputs or the clip set.
+// that names it (1.1 s for 801 clips in a release build, 45-75 s in a debug one), so it never
+// lags its inputs or the clip set.
 #include <functional>
 #include <optional>
 #include <string>

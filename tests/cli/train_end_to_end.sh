@@ -38,10 +38,14 @@ grep -q "phones: 12 clips aligned (12 from the cache), 0 failed" "$work/err2" ||
 grep -q "motion: outputs are up to date, skipped" "$work/err2" || fail "motion stage not skipped"
 grep -q "hmm: outputs are up to date, skipped" "$work/err2" || fail "hmm stage not skipped"
 
-# Other HMM options on the same inputs retrain (the stage compares its settings, not only times).
+# Other HMM options on the same inputs retrain (the stage compares its settings, not only times),
+# and a rest offset fitted to the old HMMs goes with them.
+echo "stale" > "$work/model/rest_offset.txt"
 "$likeness" train --data "$data" --out "$work/model" --work "$work/work" --limit 12 --stages hmm --tree-min-gain 30 \
   >"$work/out4" 2>"$work/err4b" || fail "run with another tree floor failed: $(tail -3 "$work/err4b")"
 grep -q "hmm: outputs are up to date" "$work/err4b" && fail "HMMs not retrained after the tree floor changed"
+[ -e "$work/model/rest_offset.txt" ] && fail "rest_offset.txt left beside retrained HMMs"
+grep -q "hmm: removed rest_offset.txt" "$work/err4b" || fail "the removal is not logged"
 
 # Without corrections the table must go (say/synth/eval would apply it to HMMs that never saw it)
 # and the HMMs be retrained; with them again it comes back.

@@ -86,8 +86,9 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   EXPECT_EQ(s["word_boundaries"].get<int>(), 3 * 2 * 6);  // six words a clip, two boundaries each
 
   // The full model moves the mouth the way the speaker did: closer than the rest shape held
-  // still (measured 0.045 against 0.056 IOD), and its aperture rises and falls with the real
-  // one (measured r 0.35 on these three clips: docs/evaluation.md says what limits it).
+  // still (measured 0.027 against 0.051 IOD with the rest offset, 0.032 against 0.056 without),
+  // and its aperture rises and falls with the real one (measured r 0.35 on these three clips:
+  // docs/evaluation.md says what limits it).
   EXPECT_LT(s["full"]["mouth_rmse_iod"].get<double>(), s["static"]["mouth_rmse_iod"].get<double>());
   EXPECT_GT(s["full"]["aperture_r"].get<double>(), 0.2);
   // The aligner finds GRID's words near the corpus' boundaries (data.md: median about 10 ms).

@@ -35,17 +35,18 @@ Eigen::Matrix2d planted_map() {
 const Eigen::Vector2d kConstant(0.03, -0.02);
 
 // Frames 0 and 1 lost (garbage alphas), the photograph at frame 2 with an expression of its own.
-std::vector<RestClip> planted_clips(const LandmarkModel& lm, int count, unsigned seed) {
+std::vector<RestClip> planted_clips(const LandmarkModel& lm, int count, unsigned seed, double fps = 25.0) {
   const speech::PhoneTiming timing = synth::testing::planted_timing();
-  synth::SynthesisOptions at_25;
-  at_25.fps = 25.0;  // RestClip's default, as the tracks'
-  const Eigen::MatrixXd synthesized = synth::synthesize_motion(synth::testing::planted_set(), timing, at_25).alphas;
+  synth::SynthesisOptions at_rate;
+  at_rate.fps = fps;
+  const Eigen::MatrixXd synthesized = synth::synthesize_motion(synth::testing::planted_set(), timing, at_rate).alphas;
   std::mt19937 rng(seed);
   std::normal_distribution<double> photo(0.0, 0.2);
   std::vector<RestClip> clips;
   for (int i = 0; i < count; ++i) {
     RestClip c;
     c.id = "clip" + std::to_string(i);
+    c.fps = fps;
     c.phones = timing;
     const Eigen::Vector2d p(photo(rng), photo(rng));
     c.photo_shape = lm.reference;
@@ -81,6 +82,17 @@ TEST(RestStage, RecoversThePlantedMapFromTheUsableFrames) {
   EXPECT_LT(r.rms_after, 0.1 * r.rms_before);
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.back().find("rest: 40 training clips (0 left out)"), std::string::npos) << lines.back();
+}
+
+TEST(RestStage, SynthesizesAtEachTracksOwnRate) {
+  // Real alphas at 50 fps: synthesis at a fixed 25 fps would compare frame t with time 2t, and
+  // the mean offsets would pick up the planted trajectory itself.
+  const LandmarkModel lm = two_mode_landmarks();
+  const RestStageResult r = run_rest_stage(planted_clips(lm, 40, 3, 50.0), synth::testing::planted_set(), lm,
+                                           [](const std::string&) {});
+  ASSERT_TRUE(r.model);
+  EXPECT_LT((r.model->weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_LT((r.model->weights.row(kModes).transpose() - kConstant).cwiseAbs().maxCoeff(), 0.002);
 }
 
 TEST(RestStage, ClipsSynthesisRefusesAreLeftOutAndTooFewFitNothing) {
