@@ -157,8 +157,8 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   if (models.rest_offset) {
     auto offset = train::predict_rest_offset(
         *models.rest_offset, train::photo_coordinates(models.landmarks, real.shapes[size_t(real.rest_frame)]));
-    if (offset) *offset = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], *offset);
     if (offset) {
+      *offset = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], *offset);
       for (auto& [method, a] : alphas)
         if (method != "oracle") a.rowwise() += offset->transpose();
       out.rest_neutralised = true;
