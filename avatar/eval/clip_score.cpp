@@ -16,10 +16,7 @@ RealClip normalise_clip(const capture::ClipTrack& track, const Eigen::Matrix2Xd&
   clip.aperture.assign(size_t(frames), std::numeric_limits<double>::quiet_NaN());
   for (int f = 0; f < frames; ++f) {
     if (track.status[size_t(f)] == capture::FrameStatus::kLost) continue;
-    const auto p = track.frame(f);
-    Eigen::Matrix2Xd pixels(2, capture::kPointCount);
-    for (int i = 0; i < capture::kPointCount; ++i) pixels.col(i) << p[size_t(2 * i)], p[size_t(2 * i + 1)];
-    clip.shapes[size_t(f)] = train::normalise_frame(pixels, reference);
+    clip.shapes[size_t(f)] = train::normalise_frame(train::frame_points(track, f), reference);
     clip.usable[size_t(f)] = true;
     clip.aperture[size_t(f)] = inner_lip_aperture(clip.shapes[size_t(f)]);
     if (clip.rest_frame < 0) clip.rest_frame = f;

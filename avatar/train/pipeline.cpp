@@ -308,7 +308,6 @@ TrainReport run_training(const TrainOptions& options) {
     if (rest.model) {
       rest.model->fitted_to = files_fingerprint(model.rest_offset_inputs());
       save_rest_offset(*rest.model, model.rest_offset());
-      report.rest_clips = rest.clips;
     } else if (fs::remove(model.rest_offset())) {
       // Too few clips to fit (a video-only run has none with phones): none left from other models.
       options.log("rest: removed " + model.rest_offset().string() + " of earlier models");

@@ -8,7 +8,8 @@
 //   hmm     MODEL/hmm_monophone.txt, MODEL/hmm_tied.txt (hmm_stage.h), trained inside the
 //           acoustic phone segments (without the phones stage: on the video alone)
 //   rest    MODEL/rest_offset.txt (rest_stage.h): the photograph's passing expression, learned
-//           from the training clips' first frames against the tied HMMs' synthesis
+//           from the training clips' first frames against the tied HMMs' synthesis (always
+//           rerun: about a second)
 //   report  MODEL/report.md with MODEL/report/*.png (report_stage.h), from the files the others
 //           leave in WORK: track_summary.txt, motion_summary.txt, hmm_log.txt, stage_times.txt
 // The hmm and report stages follow the same pattern (see docs/training.md for their state).
@@ -45,7 +46,6 @@ struct TrainReport {
   size_t phones_aligned = 0, phones_failed = 0;  // clips, when the phones stage ran
   std::vector<double> explained;  // cumulative variance explained by 1..N modes
   std::vector<std::string> skipped_stages;
-  size_t rest_clips = 0;  // training clips of the rest offset fit, when the rest stage ran
   double dev_monophone_ll = 0.0, dev_tied_ll = 0.0;  // per frame, when the hmm stage ran
   std::filesystem::path report_path;                 // MODEL/report.md, when the report stage ran
 };
