@@ -1,6 +1,7 @@
 #include "avatar/speech/espeak_synthesizer.h"
 
 #include <algorithm>
+#include <condition_variable>
 #include <mutex>
 
 #include "avatar/common/error.h"
@@ -89,33 +90,67 @@ struct EspeakSynthesizer::Worker {
 
 struct EspeakSynthesizer::Workers {
   std::mutex mutex;
+  std::condition_variable returned;  // a worker came back or a place was freed
   std::vector<Worker> idle;  // each serves one call at a time; a busy one is out of this list
+  int live = 0;              // idle + busy + being started: never more than max_workers
+  int peak = 0;
 };
 
 EspeakSynthesizer::Worker EspeakSynthesizer::borrow_worker() const {
   Worker worker;
   {
-    const std::lock_guard lock(workers_->mutex);
-    while (!workers_->idle.empty() && !worker.process) {
-      worker = std::move(workers_->idle.back());
-      workers_->idle.pop_back();
-      if (worker.process->ended_while_idle()) worker = {};  // killed from outside: not this text's fault
+    std::unique_lock lock(workers_->mutex);
+    for (;;) {
+      while (!workers_->idle.empty() && !worker.process) {
+        worker = std::move(workers_->idle.back());
+        workers_->idle.pop_back();
+        if (worker.process->ended_while_idle()) {  // killed from outside: not this text's fault
+          worker = {};
+          --workers_->live;
+        }
+      }
+      if (worker.process) return worker;
+      if (workers_->live < options_.max_workers) break;
+      workers_->returned.wait(lock);
     }
+    workers_->peak = std::max(workers_->peak, ++workers_->live);
   }
-  if (!worker.process) {
+  // Started outside the lock (a fork and eSpeak's start) so that returning calls are not held up.
+  try {
     // The worker's own deadline is a backstop: it times out its grandchild itself and says so.
     const ChildLimits limits{options_.timeout + std::chrono::seconds(5)};
     worker.process = std::make_unique<ChildWorker>(
         [options = options_](WorkerChannel& channel) { serve_espeak(channel, options); }, limits,
         name_of(options_.voice) + ": the worker process");
+  } catch (...) {
+    drop_worker({});
+    throw;
   }
   return worker;
 }
 
 void EspeakSynthesizer::return_worker(Worker worker) const {
-  if (++worker.calls >= options_.calls_per_worker) return;  // its destructor ends it
+  if (++worker.calls >= options_.calls_per_worker) return drop_worker(std::move(worker));
+  {
+    const std::lock_guard lock(workers_->mutex);
+    workers_->idle.push_back(std::move(worker));
+  }
+  workers_->returned.notify_one();
+}
+
+void EspeakSynthesizer::drop_worker(Worker worker) const {
+  worker = {};  // its destructor ends the child, outside the lock
+  {
+    const std::lock_guard lock(workers_->mutex);
+    --workers_->live;
+  }
+  workers_->returned.notify_one();
+}
+
+int EspeakSynthesizer::peak_workers() const {
+  if (!workers_) return 0;
   const std::lock_guard lock(workers_->mutex);
-  workers_->idle.push_back(std::move(worker));
+  return workers_->peak;
 }
 
 std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>& pieces) const {
@@ -132,17 +167,23 @@ std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>
       // eSpeak runs in the grandchild, so a worker that ended without answering was not ended by
       // this text: killed from outside just before the call (a dying process is seen only once
       // it can be reaped, measured: 8 of 20 calls right after a kill). One more try on a new one.
+      drop_worker(std::move(worker));
       if (attempt == 0 && !fresh) continue;
       throw;
+    } catch (...) {  // it hung or failed: ended, its place freed
+      drop_worker(std::move(worker));
+      throw;
     }
-    // A failing worker (it died or hung) was dropped above, its destructor ending the child.
     // An error from eSpeak in the grandchild leaves the worker as it was, except on a fresh
     // worker's first answer, which may be its own failed start (then it is dropped).
     std::vector<EspeakPiece> result;
     try {
       result = decode_espeak_answer(answer);
     } catch (const Error&) {
-      if (!fresh) return_worker(std::move(worker));
+      if (fresh)
+        drop_worker(std::move(worker));
+      else
+        return_worker(std::move(worker));
       throw;
     }
     return_worker(std::move(worker));
@@ -161,6 +202,7 @@ EspeakSynthesizer::EspeakSynthesizer(EspeakOptions options) : options_(std::move
   if (bad_voice) throw Error("eSpeak NG voice name '" + options_.voice + "' is not a voice name");
   if (options_.timeout.count() <= 0) throw Error("eSpeak NG timeout must be positive");
   if (options_.calls_per_worker < 1) throw Error("eSpeak NG calls per worker must be at least 1");
+  if (options_.max_workers < 1) throw Error("eSpeak NG max workers must be at least 1");
   workers_ = std::make_shared<Workers>();
   speak({});  // starts the first worker: an unknown voice or a missing eSpeak fails here
 }

@@ -12,9 +12,10 @@
 // fault and copy once, which a fork per call paid again after each call (measured in eval:
 // motion synthesis just after a per-call fork took 1.2-3.7 ms, again 0.34-0.43 ms). The constructor starts
 // the first worker (20-80 ms: a fork and eSpeak's start); synthesize() borrows an idle one and
-// may run on several threads at once (a call that finds none idle starts another). A worker that
-// ends without answering (killed from outside) is replaced and the call tried once more. Copies
-// of a synthesizer share its workers; a moved-from one throws.
+// may run on several threads at once: a call that finds none idle starts another, up to
+// max_workers, and beyond that waits for one to come back (each call is bounded by the timeout,
+// so the wait is too). A worker that ends without answering (killed from outside) is replaced and
+// the call tried once more. Copies of a synthesizer share its workers; a moved-from one throws.
 //
 // Text: UTF-8; invalid bytes and control characters become spaces (counted in warnings). At
 // most kMaxCharacters code points per call, more is a likeness::Error (split the text; a kiosk
@@ -45,6 +46,11 @@ struct EspeakOptions {
   // a kiosk that runs for weeks (a precaution: eSpeak's own state does not change there, the
   // calls run in grandchildren). The restart costs a fork and eSpeak's start, 20-80 ms.
   int calls_per_worker = 500;
+  // At most this many worker processes at once (each a process with eSpeak and its voice loaded): a kiosk whose
+  // callers burst on many threads keeps this many and queues the rest instead of forking one per
+  // thread. 1 serialises every call on one worker, which also means no fork after the first
+  // while other threads run (what AddressSanitizer's allocator needs, see the tests).
+  int max_workers = 4;
   EspeakTimingOptions timing;
 };
 
@@ -70,12 +76,17 @@ class EspeakSynthesizer {
 
   const EspeakOptions& options() const { return options_; }
 
+  // The most worker processes that were alive at once so far (shared by copies): what a burst
+  // of calls cost, and the tests' check of max_workers.
+  int peak_workers() const;
+
  private:
   struct Worker;   // one worker process and its call count (espeak_synthesizer.cpp)
-  struct Workers;  // the idle ones
+  struct Workers;  // the idle ones and the count of live ones
   std::vector<EspeakPiece> speak(const std::vector<std::string>& pieces) const;
-  Worker borrow_worker() const;             // an idle worker, or a new one
+  Worker borrow_worker() const;             // an idle worker, a new one under max_workers, or waits
   void return_worker(Worker worker) const;  // back to the idle ones, or ended after calls_per_worker
+  void drop_worker(Worker worker) const;    // ends a failed one and frees its place
 
   EspeakOptions options_;
   std::shared_ptr<Workers> workers_;

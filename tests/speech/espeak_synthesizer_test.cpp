@@ -214,25 +214,53 @@ TEST(EspeakSynthesizer, LongTextAcrossPieces) {
   EXPECT_GT(std::count(phones.begin(), phones.end(), "F"), 2 * 40);  // every "photograph" said
 }
 
-TEST(EspeakSynthesizer, ConcurrentCallsAgreeWithSerialOnes) {
-#if defined(__SANITIZE_ADDRESS__)
-  // Calls that find no idle worker fork a new one from this threaded process; under
-  // AddressSanitizer a fork while another thread is inside the sanitizer's allocator can leave the
-  // child waiting on a lock forever (seen in CI when every call forked: the child was killed at
-  // the 30 s timeout). The plain build runs this test.
-  GTEST_SKIP() << "fork from concurrent threads is not reliable under AddressSanitizer";
-#endif
+// Eight calls at once on a synthesizer with at most `max_workers` worker processes: each must say
+// what a serial call says, and no more workers may have been alive at once than the bound.
+void expect_concurrent_calls_agree(int max_workers) {
+  const EspeakSynthesizer bounded(EspeakOptions{.max_workers = max_workers});
   const std::vector<std::string> texts = {"Hello world.", "Peter picked a pepper.", "About a photograph.",
                                           "Bob bought a big blue balloon."};
   std::vector<std::future<SynthesizedSpeech>> running;
   for (int round = 0; round < 2; ++round)
-    for (const auto& t : texts) running.push_back(std::async(std::launch::async, [&t] { return synthesizer().synthesize(t); }));
+    for (const auto& t : texts)
+      running.push_back(std::async(std::launch::async, [&bounded, &t] { return bounded.synthesize(t); }));
   for (size_t k = 0; k < running.size(); ++k) {
     const SynthesizedSpeech parallel = running[k].get();
     const SynthesizedSpeech serial = synthesizer().synthesize(texts[k % texts.size()]);
     EXPECT_EQ(parallel.audio, serial.audio) << k;
     EXPECT_EQ(labels(parallel), labels(serial)) << k;
   }
+  EXPECT_LE(bounded.peak_workers(), max_workers);
+  EXPECT_GE(bounded.peak_workers(), 1);
+}
+
+TEST(EspeakSynthesizer, ConcurrentCallsOnOneWorkerAgreeWithSerialOnes) {
+  // Every call waits for the one worker: the queue, and no fork while the other threads run, so
+  // this one runs under AddressSanitizer too.
+  expect_concurrent_calls_agree(1);
+}
+
+TEST(EspeakSynthesizer, ConcurrentCallsAgreeWithSerialOnesAndKeepTheBound) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Calls that find no idle worker fork a new one from this threaded process; under
+  // AddressSanitizer a fork while another thread is inside the sanitizer's allocator can leave the
+  // child waiting on a lock forever (seen in CI when every call forked: the child was killed at
+  // the 30 s timeout). The plain build runs this test; the one-worker test above runs in both.
+  GTEST_SKIP() << "fork from concurrent threads is not reliable under AddressSanitizer";
+#endif
+  expect_concurrent_calls_agree(2);
+  // With room for all eight the same burst starts more than two workers, so the check above
+  // fails without the bound (a negative control).
+  const EspeakSynthesizer wide(EspeakOptions{.max_workers = 8});
+  std::vector<std::future<SynthesizedSpeech>> running;
+  for (int k = 0; k < 8; ++k)
+    running.push_back(std::async(std::launch::async, [&wide] { return wide.synthesize("Peter picked a pepper."); }));
+  for (auto& r : running) r.get();
+  EXPECT_GT(wide.peak_workers(), 2);
+}
+
+TEST(EspeakSynthesizer, MaxWorkersMustBePositive) {
+  EXPECT_ERROR_CONTAINS(EspeakSynthesizer(EspeakOptions{.max_workers = 0}), "max workers must be at least 1");
 }
 
 }  // namespace
