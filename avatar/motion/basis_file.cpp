@@ -1,5 +1,6 @@
 #include "avatar/motion/basis_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -30,12 +31,27 @@ class LineReader {
   [[noreturn]] void fail(const std::string& why) const {
     throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
   }
+  // A line holds exactly what its format says: more is a damaged or different file.
+  void line_ends(std::istringstream& line, const std::string& what) const {
+    std::string extra;
+    if (line >> extra) fail("unexpected '" + extra + "' after " + what);
+  }
+  // Nothing but blank and comment lines after the last field.
+  void expect_end(const std::string& last) {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++number_;
+      if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos)
+        fail("unexpected line after " + last + " (the header's counts say the file ends there)");
+    }
+  }
   uint32_t keyed_count(const char* key, uint32_t limit) {
     std::istringstream line(next(key));
     std::string word;
     long long value = -1;
     if (!(line >> word >> value) || word != key) fail(std::string("expected '") + key + " <count>'");
     if (value < 0 || value > limit) fail(std::string(key) + " " + std::to_string(value) + " is out of range");
+    line_ends(line, std::string("'") + key + " " + std::to_string(value) + "'");
     return static_cast<uint32_t>(value);
   }
 
@@ -56,6 +72,7 @@ Basis parse_basis(const std::string& text, const std::string& source) {
     if (!(header >> magic) || magic != "likeness-basis") reader.fail("not a likeness basis file (bad magic)");
     if (!(header >> version) || version != 1)
       reader.fail("unsupported basis version " + std::to_string(version) + " (this build reads version 1)");
+    reader.line_ends(header, "the header");
   }
   Basis basis;
   basis.vertex_count = reader.keyed_count("vertices", 10'000'000);
@@ -67,6 +84,7 @@ Basis parse_basis(const std::string& text, const std::string& source) {
     std::istringstream field(reader.next("a 'field NAME' line"));
     std::string word, name;
     if (!(field >> word >> name) || word != "field") reader.fail("expected 'field NAME'");
+    reader.line_ends(field, "'field " + name + "'");
     basis.names.push_back(name);
     for (uint32_t v = 0; v < basis.vertex_count; ++v) {
       const std::string line = reader.next("a displacement 'dx dy dz'");
@@ -81,8 +99,13 @@ Basis parse_basis(const std::string& text, const std::string& source) {
         basis.fields_xyz.push_back(value);
         p = next;
       }
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      if (p != end)
+        reader.fail("field '" + name + "' vertex " + std::to_string(v) + ": unexpected '" + std::string(p, std::min(end, p + 40)) +
+                    "' after the three numbers");
     }
   }
+  reader.expect_end("the last field");
   return basis;
 }
 

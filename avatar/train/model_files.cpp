@@ -25,12 +25,28 @@ class Reader {
   [[noreturn]] void fail(const std::string& why) const {
     throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
   }
+  // A line holds exactly what its format says: anything after it is a damaged or different file
+  // (a mode or a point more than the header counts), not something to skip.
+  void line_ends(std::istringstream& l, const std::string& what) const {
+    std::string extra;
+    if (l >> extra) fail("unexpected '" + extra + "' after " + what);
+  }
+  // Nothing but blank and comment lines after the last record.
+  void expect_end(const std::string& last) {
+    std::string l;
+    while (std::getline(in_, l)) {
+      ++number_;
+      if (!l.empty() && l[0] != '#' && l.find_first_not_of(" \t\r") != std::string::npos)
+        fail("unexpected line after " + last + " (the header's counts say the file ends there)");
+    }
+  }
   long keyed(const char* key, long lo, long hi) {
     auto l = line(key);
     std::string word;
     long v = 0;
     if (!(l >> word >> v) || word != key) fail(std::string("expected '") + key + " <number>'");
     if (v < lo || v > hi) fail(std::string(key) + " " + std::to_string(v) + " is out of range");
+    line_ends(l, std::string("'") + key + " " + std::to_string(v) + "'");
     return v;
   }
   void magic(const char* expected) {
@@ -39,12 +55,14 @@ class Reader {
     int version = 0;
     if (!(l >> m) || m != expected) fail(std::string("not a ") + expected + " file (bad magic)");
     if (!(l >> version) || version != 1) fail("unsupported version (this build reads version 1)");
+    line_ends(l, "the header");
   }
   void numbers(Eigen::Ref<Eigen::VectorXd> out, const char* what) {
     auto l = line(what);
     for (Eigen::Index i = 0; i < out.size(); ++i)
       if (!(l >> out[i]) || !std::isfinite(out[i])) fail(std::string("expected ") + std::to_string(out.size()) +
                                                           " finite numbers for " + what);
+    line_ends(l, std::to_string(out.size()) + " numbers for " + what);
   }
 
  private:
@@ -85,6 +103,7 @@ LandmarkModel load_landmark_model(const std::filesystem::path& path) {
     std::string word;
     if (!(l >> word >> m.total_variance) || word != "total_variance" || !(m.total_variance >= 0))
       r.fail("expected 'total_variance <non-negative number>'");
+    r.line_ends(l, "total_variance");
   }
   {
     auto l = r.line("variances");
@@ -94,6 +113,7 @@ LandmarkModel load_landmark_model(const std::filesystem::path& path) {
     m.variances.resize(n);
     for (long k = 0; k < n; ++k)
       if (!(l >> m.variances[k]) || !(m.variances[k] >= 0)) r.fail("expected " + std::to_string(n) + " variances");
+    r.line_ends(l, std::to_string(n) + " variances");
   }
   if (r.line("reference").str() != "reference") r.fail("expected 'reference'");
   m.reference.resize(2, 68);
@@ -108,6 +128,7 @@ LandmarkModel load_landmark_model(const std::filesystem::path& path) {
       m.modes(2 * i + 1, k) = d.y();
     }
   }
+  r.expect_end("mode " + std::to_string(n));
   return m;
 }
 
@@ -137,6 +158,7 @@ std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path) {
     long frames = 0;
     if (!(l >> word >> c.id >> frames) || word != "clip" || frames < 1 || frames > 100000)
       r.fail("expected 'clip ID FRAMES'");
+    r.line_ends(l, "'clip ID FRAMES'");
     c.alphas.resize(frames, n);
     for (long f = 0; f < frames; ++f) {
       Eigen::VectorXd row(n);
@@ -144,6 +166,7 @@ std::vector<ClipAlphas> load_alphas(const std::filesystem::path& path) {
       c.alphas.row(f) = row.transpose();
     }
   }
+  r.expect_end("the last clip (" + std::to_string(count) + " counted)");
   return clips;
 }
 
@@ -193,6 +216,7 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
     for (Eigen::Index k = 0; k < out.size(); ++k)
       if (!(l >> out[k]) || !std::isfinite(out[k]))
         r.fail(std::string("expected ") + std::to_string(out.size()) + " finite numbers after '" + key + "'");
+    r.line_ends(l, std::to_string(out.size()) + " numbers after '" + key + "'");
   };
   Eigen::VectorXd z(1);
   keyed_numbers("max_z", z);
@@ -210,6 +234,7 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
     if (!(l >> word >> m.fitted_to) || word != "fitted_to")
       r.fail("expected 'fitted_to <fingerprint>' (a file from before the fingerprint: run `likeness train "
              "--stages rest` again, or evaluate with --rest photograph)");
+    r.line_ends(l, "the fingerprint");
     if (m.fitted_to == "-") m.fitted_to.clear();
   }
   if (r.line("weights").str() != "weights") r.fail("expected 'weights'");
@@ -219,6 +244,7 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
     r.numbers(row, "a row of weights");
     m.weights.row(i) = row.transpose();
   }
+  r.expect_end("the " + std::to_string(n + 1) + " rows of weights");
   return m;
 }
 

@@ -146,6 +146,33 @@ TEST(ModelFiles, LandmarkModelAndAlphasRoundTrip) {
   text.resize(text.size() / 2);
   write_file_atomically(dir / "truncated.txt", [&](std::ostream& out) { out << text; });
   ASSERT_ERROR_CONTAINS(load_alphas(dir / "truncated.txt"), "truncated.txt");
+
+  // More than the header counts is a damaged file too, not something to skip: a number more on
+  // a frame, a frame more in a clip (read as the next clip's header), a clip more at the end.
+  const auto damaged = [&](const std::string& from, const std::string& old, const std::string& with) {
+    std::string t = read_file(dir / from);
+    const size_t at = t.find(old);
+    EXPECT_NE(at, std::string::npos) << old;
+    t.replace(at, old.size(), with);
+    write_file_atomically(dir / "damaged.txt", [&](std::ostream& out) { out << t; });
+    return dir / "damaged.txt";
+  };
+  const std::string alphas = read_file(dir / "alphas.txt");
+  const size_t frames_start = alphas.find("clip bbaf2n 75\n") + 15;
+  const std::string first_frame = alphas.substr(frames_start, alphas.find('\n', frames_start) - frames_start);
+  EXPECT_ERROR_CONTAINS(load_alphas(damaged("alphas.txt", first_frame, first_frame + " 1")),
+                        "damaged.txt:5: unexpected '1' after 3 numbers for a frame's alphas");
+  EXPECT_ERROR_CONTAINS(load_alphas(damaged("alphas.txt", "clip lgaz8p 74", "clip lgaz8p 74 extra")),
+                        "unexpected 'extra' after 'clip ID FRAMES'");
+  EXPECT_ERROR_CONTAINS(load_alphas(damaged("alphas.txt", "clip lgaz8p 74", "clip lgaz8p 73")),
+                        "unexpected line after the last clip (2 counted)");
+  EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", "variances 3 2 1", "variances 3 2 1 0")),
+                        "unexpected '0' after 3 variances");
+  const std::string landmarks = read_file(dir / "landmarks.txt");
+  EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", landmarks, landmarks + "mode 4\n")),
+                        "unexpected line after mode 3");
+  EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", "points 68", "points 68 2")),
+                        "unexpected '2' after 'points 68'");
 }
 
 }  // namespace

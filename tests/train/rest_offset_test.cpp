@@ -160,6 +160,15 @@ TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
   text = good;
   text.replace(text.find("weights\n") + 8, 1, "nan ");
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:8: expected 3 finite numbers");
+  // More than the format holds: a number more on a line, a row more of weights.
+  text = good;
+  text.replace(text.find("\nphoto_sd"), 0, " 0.5");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:4: unexpected '0.5' after 3 numbers after 'photo_mean'");
+  text = good;
+  text.replace(text.find("weights\n") + 8, 0, "0 0 0 0\n");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:8: unexpected '0' after 3 numbers for a row of weights");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(good + "1 2 3\n")), "unexpected line after the 4 rows of weights");
+  EXPECT_NO_THROW(load_rest_offset(bad(good + "# a comment\n\n")));
 }
 
 TEST(FilesFingerprint, FollowsEveryFilesContentAndItsAbsence) {
