@@ -9,7 +9,8 @@ add_library(avatar_eval
   corpus_timing.cpp
   eval_run.cpp
   eval_json.cpp
-  aligner_timing.cpp)
+  aligner_timing.cpp
+  word_errors.cpp)
 target_link_libraries(avatar_eval
   PUBLIC avatar_train avatar_synth avatar_capture avatar_speech nlohmann_json::nlohmann_json
   PRIVATE avatar_speech_espeak avatar_speech_sphinx avatar_audio likeness_warnings)

@@ -11,7 +11,7 @@ namespace {
 
 class AlignerTiming final : public TimingSource {
  public:
-  explicit AlignerTiming(const speech::AlignerOptions& options) : aligner_(options) {}
+  AlignerTiming(const speech::AlignerOptions& options, bool recognise) : aligner_(options), recognise_(recognise) {}
 
   ClipSpeech timing(const EvalClip& clip, double) override {
     ClipSpeech out;
@@ -21,12 +21,20 @@ class AlignerTiming final : public TimingSource {
     const double cpu_start = thread_cpu_seconds();
     speech::SpeechAlignment alignment;
     try {
-      alignment = aligner_.align(audio, clip.transcript());
+      alignment = aligner_.align(audio, recognise_ ? std::string() : clip.transcript());
     } catch (const Error& e) {
-      throw Error("clip '" + clip.id + "': speech alignment failed: " + e.what());
+      throw Error("clip '" + clip.id + "': speech " + (recognise_ ? "recognition" : "alignment") + " failed: " + e.what());
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    if (recognise_) {
+      out.recognised = alignment.transcript;
+      try {
+        out.scoring_timing = aligner_.align(audio, clip.transcript()).timing;
+      } catch (const Error& e) {
+        throw Error("clip '" + clip.id + "': speech alignment of the transcript (for scoring) failed: " + e.what());
+      }
+    }
     out.timing = std::move(alignment.timing);
     for (const auto& w : alignment.words) out.words.push_back({w.word, w.start, w.end});
     out.warnings = std::move(alignment.warnings);
@@ -35,12 +43,13 @@ class AlignerTiming final : public TimingSource {
 
  private:
   speech::SpeechAligner aligner_;
+  bool recognise_ = false;
 };
 
 }  // namespace
 
-TimingSourceFactory aligner_timing_factory(speech::AlignerOptions options) {
-  return [options] { return std::make_unique<AlignerTiming>(options); };
+TimingSourceFactory aligner_timing_factory(speech::AlignerOptions options, bool recognise) {
+  return [options, recognise] { return std::make_unique<AlignerTiming>(options, recognise); };
 }
 
 }  // namespace likeness::eval

@@ -50,6 +50,10 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   summary["align_word_median_ms"] = number(s.align_word_median_ms);
   summary["align_word_p90_ms"] = number(s.align_word_p90_ms);
   summary["word_boundaries"] = s.word_boundaries;
+  if (report.timing_name == "recognised") {
+    summary["word_error_rate"] = number(s.word_error_rate);
+    summary["recognised_clips"] = s.recognised_clips;
+  }
   summary["speech_rtf"] = number(s.speech_rtf);
   summary["speech_wall_rtf"] = number(s.speech_wall_rtf);
   summary["text_rtf"] = number(s.text_rtf);
@@ -92,6 +96,11 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
                      {"text_motion_cpu_seconds", c.text_motion_cpu_seconds},
                      {"methods", methods},
                      {"notes", c.notes}});
+    if (c.recognised) {
+      clips.back()["recognised"] = *c.recognised;
+      clips.back()["word_errors"] = c.word_errors;
+      clips.back()["reference_words"] = c.reference_words;
+    }
     if (options.series) {
       // Per-frame series for plots and diagnosis (lost frames null).
       json series = json::object();

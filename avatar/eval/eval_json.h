@@ -3,12 +3,13 @@
 //
 //   {
 //     "format": "likeness-eval 1",
-//     "data": DIR, "model": MODELDIR, "timing": "aligner" | "corpus", "methods": [...],
+//     "data": DIR, "model": MODELDIR, "timing": "aligner" | "recognised" | "corpus", "methods": [...],
 //     "threads": T, "created": "YYYY-MM-DDTHH:MM:SSZ",
 //     "summary": {
 //       "<method>": { "mouth_rmse_iod", "aperture_r", "bilabial_closure", "aperture_lag_ms",
 //                     "clips_with_r", "bilabial_segments" },           one per method
 //       "align_word_median_ms", "align_word_p90_ms", "word_boundaries",
+//       "word_error_rate", "recognised_clips"   timing "recognised" only (words heard, no transcript)
 //       "speech_rtf", "text_rtf",        seconds of audio per second of computation (> 1: faster
 //                                        than real time)
 //       "speech_audio_seconds", "speech_seconds", "text_audio_seconds", "text_seconds",
@@ -20,7 +21,8 @@
 //                  "methods": { "<method>": { "mouth_rmse_iod", "aperture_r",
 //                               "aperture_lag_ms", "bilabial_segments", "bilabial_closed",
 //                               "frames_compared" } },
-//                  "notes": [...] } ],
+//                  "notes": [...],
+//                  "recognised", "word_errors", "reference_words" } ],   timing "recognised" only
 //     "skipped": [ { "id", "reason" } ]
 //   }
 //

@@ -12,6 +12,7 @@
 #include "avatar/common/error.h"
 #include "avatar/eval/thread_cpu_clock.h"
 #include "avatar/eval/viseme_baseline.h"
+#include "avatar/eval/word_errors.h"
 #include "avatar/hmm/model_file.h"
 #include "avatar/speech/espeak_synthesizer.h"
 #include "avatar/synth/synthesize.h"
@@ -90,6 +91,11 @@ std::vector<double> word_boundary_errors(const EvalClip& clip, const std::vector
                     std::to_string(truth.size()) + ": word boundaries not compared");
     return errors;
   }
+  for (size_t i = 0; i < truth.size(); ++i)
+    if (aligned[i].word != truth[i]->word) {  // recognised: as many words, not the same ones
+      notes.push_back("the words heard are not the align file's: word boundaries not compared");
+      return errors;
+    }
   for (size_t i = 0; i < truth.size(); ++i) {
     errors.push_back(1000.0 * std::abs(aligned[i].start - truth[i]->start_seconds()));
     errors.push_back(1000.0 * std::abs(aligned[i].end - truth[i]->end_seconds()));
@@ -133,7 +139,13 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
   out.real_aperture = real.aperture;
   out.timing = speech.timing;
   out.word_boundary_errors_ms = word_boundary_errors(clip, speech.words, out.notes);
-  const std::vector<Segment> bilabials = bilabial_segments(speech.timing);
+  if (speech.recognised) {
+    const std::vector<std::string> reference = split_words(out.transcript), heard = split_words(*speech.recognised);
+    out.recognised = speech.recognised;
+    out.reference_words = int(reference.size());
+    out.word_errors = word_edit_distance(reference, heard);
+  }
+  const std::vector<Segment> bilabials = bilabial_segments(speech.scoring_timing ? *speech.scoring_timing : speech.timing);
   out.bilabial_segments = int(bilabials.size());
   const int modes = int(models.landmarks.modes.cols());
 
@@ -254,6 +266,10 @@ EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std:
     s.text_seconds += c.text_seconds;
   }
   s.word_boundaries = int(boundaries.size());
+  int reference_words = 0, word_errors = 0;
+  for (const auto& c : clips)
+    if (c.recognised) ++s.recognised_clips, reference_words += c.reference_words, word_errors += c.word_errors;
+  if (reference_words > 0) s.word_error_rate = double(word_errors) / reference_words;
   if (!boundaries.empty()) {
     s.align_word_median_ms = median(boundaries);
     s.align_word_p90_ms = percentile(boundaries, 90.0);

@@ -57,7 +57,7 @@ struct EvalOptions {
   unsigned threads = 0;  // 0 = hardware concurrency
   std::vector<std::string> methods = all_methods();
   TimingSourceFactory timing;  // required
-  std::string timing_name;     // what the report calls it ("aligner", "corpus")
+  std::string timing_name;     // what the report calls it ("aligner", "recognised", "corpus")
   // The aligner's MLLR speaker adaptation, for the report only (the timing source applies it).
   std::filesystem::path acoustic_adaptation;
   std::filesystem::path acoustic_model;  // empty: Debian's en-us (for the report only, too)
@@ -86,6 +86,10 @@ struct ClipEval {
   int phones = 0, bilabial_segments = 0;
   std::map<std::string, MethodScore> methods;
   std::vector<double> word_boundary_errors_ms;  // |start| and |end| differences, per word
+  // Timing by recognition (no transcript): the words heard, and their word-level edit distance
+  // from the align file's words (word_errors.h).
+  std::optional<std::string> recognised;
+  int word_errors = 0, reference_words = 0;
   double audio_seconds = 0.0, speech_seconds = 0.0;  // the speech path: timing + full synthesis, wall
   double speech_cpu_seconds = 0.0;                    // the same in the worker thread's CPU time
   double text_audio_seconds = 0.0, text_seconds = 0.0;  // the text path, wall (eSpeak NG in a child process)
@@ -115,6 +119,10 @@ struct EvalSummary {
   double speech_audio_seconds = 0.0, speech_seconds = 0.0, speech_cpu_seconds = 0.0;
   double text_audio_seconds = 0.0, text_seconds = 0.0, text_motion_cpu_seconds = 0.0;
   int word_boundaries = 0;
+  // Recognition's word errors over the clips' words (substitutions + deletions + insertions
+  // over reference words), when the timing recognised the words.
+  std::optional<double> word_error_rate;
+  int recognised_clips = 0;
 };
 
 struct EvalReport {

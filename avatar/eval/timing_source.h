@@ -1,10 +1,11 @@
 #pragma once
 // Where a clip's phone timing comes from. The evaluation's speech path is the recorded audio
-// through the speech aligner with the align file's words as transcript (aligner_timing.h);
-// the corpus timing (corpus_timing.h) is the diagnostic without an aligner. A source is made
+// through the speech aligner with the align file's words as transcript, or without them, heard
+// by recognition first (aligner_timing.h); the corpus timing (corpus_timing.h) is the diagnostic without an aligner. A source is made
 // once per worker thread (an aligner holds a decoder that one thread at a time may use).
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct ClipSpeech {
   double seconds = 0.0;         // wall time from audio samples to the timing
   double cpu_seconds = 0.0;     // the same span in the calling thread's CPU time
   std::vector<std::string> warnings;
+  // Heard without the transcript (aligner_timing_factory's `recognise`): the words recognised,
+  // and the phones of the transcript's own alignment, on which the bilabial closures are scored
+  // so that both runs count the same p, b and m segments (not timed).
+  std::optional<std::string> recognised;
+  std::optional<speech::PhoneTiming> scoring_timing;
 };
 
 class TimingSource {

@@ -51,6 +51,9 @@ void print_summary(const eval::EvalReport& report) {
   }
   std::printf("word boundaries: median %s ms, p90 %s ms\n", figure(s.align_word_median_ms, "%.1f").c_str(),
               figure(s.align_word_p90_ms, "%.1f").c_str());
+  if (s.recognised_clips > 0)
+    std::printf("recognition without the transcript: word error rate %s over %d clips\n",
+                figure(s.word_error_rate, "%.3f").c_str(), s.recognised_clips);
   std::printf("speed (x real time): speech %s on one core (%s by wall time), text %s (its motion synthesis %s on one core)\n",
               figure(s.speech_rtf, "%.1f").c_str(), figure(s.speech_wall_rtf, "%.1f").c_str(),
               figure(s.text_rtf, "%.1f").c_str(), figure(s.text_motion_rtf, "%.0f").c_str());
@@ -73,9 +76,11 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--methods", o.methods, "Methods to compare")->delimiter(',')->capture_default_str()
       ->check(CLI::IsMember(eval::known_methods()));
   cmd->add_option("--timing", cli->timing,
-                  "Phone timing: aligner (the speech path: audio + transcript through PocketSphinx) or corpus "
-                  "(align-file word times, phones split evenly; a diagnostic)")
-      ->capture_default_str()->check(CLI::IsMember({"aligner", "corpus"}));
+                  "Phone timing: aligner (the speech path: audio + transcript through PocketSphinx), recognised "
+                  "(the speech path without the transcript: words recognised first, then aligned; the align "
+                  "file's words score the recognition) or corpus (align-file word times, phones split evenly; "
+                  "a diagnostic)")
+      ->capture_default_str()->check(CLI::IsMember({"aligner", "recognised", "corpus"}));
   // An explicit option, not picked up from the model folder: eval is the measurement of what
   // the adaptation changes, so the baseline and the adapted run must differ only by this flag.
   cmd->add_option("--acoustic-adaptation", cli->acoustic_adaptation,
@@ -108,13 +113,14 @@ void add_eval_command(CLI::App& app) {
     options.text_path = !cli->no_text;
     options.neutralise_rest = cli->rest == "neutralised";
     options.timing_name = cli->timing;
-    if ((!cli->acoustic_adaptation.empty() || !cli->acoustic_model.empty()) && cli->timing != "aligner")
-      throw Error("--acoustic-adaptation and --acoustic-model change the aligner: they need --timing aligner");
+    const bool uses_aligner = cli->timing != "corpus";
+    if ((!cli->acoustic_adaptation.empty() || !cli->acoustic_model.empty()) && !uses_aligner)
+      throw Error("--acoustic-adaptation and --acoustic-model change the aligner: they need --timing aligner or recognised");
     speech::AlignerOptions aligner;
     aligner.acoustic_mllr = cli->acoustic_adaptation;
     if (!cli->acoustic_model.empty()) aligner.acoustic_model = cli->acoustic_model;
     if (const auto corrections = train::ModelDir{options.model_dir}.boundary_corrections();
-        !cli->no_boundary_corrections && cli->timing == "aligner" && std::filesystem::exists(corrections))
+        !cli->no_boundary_corrections && uses_aligner && std::filesystem::exists(corrections))
       aligner.boundary_corrections = corrections;
     options.boundary_corrections = aligner.boundary_corrections;
     options.acoustic_adaptation = cli->acoustic_adaptation;
@@ -122,7 +128,8 @@ void add_eval_command(CLI::App& app) {
     // A first aligner here, before the run: a bad transform fails at once, not after the tracks.
     if (!aligner.acoustic_mllr.empty() || !cli->acoustic_model.empty() || !aligner.boundary_corrections.empty())
       speech::SpeechAligner check(aligner);
-    options.timing = cli->timing == "corpus" ? eval::corpus_timing_factory() : eval::aligner_timing_factory(aligner);
+    options.timing = uses_aligner ? eval::aligner_timing_factory(aligner, cli->timing == "recognised")
+                                  : eval::corpus_timing_factory();
     options.log = [](const std::string& line) { std::fprintf(stderr, "[eval] %s\n", line.c_str()); };
     const bool tty = ::isatty(2);
     options.progress = [tty](const std::string& stage, size_t done, size_t total) {

@@ -5,7 +5,8 @@ add_executable(eval_unit_tests
   viseme_test.cpp
   clip_score_test.cpp
   corpus_timing_test.cpp
-  eval_data_test.cpp)
+  eval_data_test.cpp
+  word_errors_test.cpp)
 target_include_directories(eval_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_unit_tests PRIVATE avatar_eval GTest::gtest_main likeness_warnings)
 target_compile_definitions(eval_unit_tests PRIVATE ${LIKENESS_TEST_DEFINES})

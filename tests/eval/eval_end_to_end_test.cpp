@@ -116,6 +116,31 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   for (const char* m : {"static", "viseme", "monophone", "full"})
     EXPECT_EQ(p["summary"][m]["bilabial_closure"].get<double>(), s[m]["bilabial_closure"].get<double>()) << m;
 
+  // The speech path without the transcript: the words are recognised first, scored against the
+  // align file's, and the closures are counted on the transcript's own p, b and m segments, so
+  // exactly as many as above.
+  EvalOptions heard = options;
+  heard.timing = aligner_timing_factory({}, true);
+  heard.timing_name = "recognised";
+  heard.methods = {"static", "full"};
+  heard.text_path = false;
+  const nlohmann::json h = report_json(run_eval(heard), heard);
+  ASSERT_EQ(h["clips"].size(), 3u) << h["skipped"].dump(2);
+  EXPECT_EQ(h["timing"], "recognised");
+  EXPECT_EQ(h["summary"]["recognised_clips"].get<int>(), 3);
+  int errors = 0, words = 0;
+  for (const auto& c : h["clips"]) {
+    EXPECT_FALSE(c["recognised"].get<std::string>().empty()) << c["id"];
+    EXPECT_EQ(c["reference_words"].get<int>(), 6) << c["id"];
+    errors += c["word_errors"].get<int>();
+    words += c["reference_words"].get<int>();
+  }
+  EXPECT_DOUBLE_EQ(h["summary"]["word_error_rate"].get<double>(), double(errors) / words);
+  EXPECT_EQ(h["summary"]["full"]["bilabial_segments"], s["full"]["bilabial_segments"]);
+  EXPECT_TRUE(h["summary"]["full"]["aperture_r"].is_number());
+  EXPECT_TRUE(h["summary"]["speech_rtf"].is_number());
+  EXPECT_FALSE(j["summary"].contains("word_error_rate"));  // the transcript run recognises nothing
+
   for (const auto& c : j["clips"]) {
     EXPECT_EQ(c["frames"].get<int>(), 75) << c["id"];
     EXPECT_NEAR(c["synth_frames"].get<int>(), 75, 1) << c["id"];
