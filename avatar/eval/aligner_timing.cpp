@@ -23,7 +23,8 @@ class AlignerTiming final : public TimingSource {
     try {
       alignment = aligner_.align(audio, recognise_ ? std::string() : clip.transcript());
     } catch (const Error& e) {
-      throw Error("clip '" + clip.id + "': speech " + (recognise_ ? "recognition" : "alignment") + " failed: " + e.what());
+      if (recognise_) throw RecognitionFailed("clip '" + clip.id + "': speech recognition failed: " + e.what());
+      throw Error("clip '" + clip.id + "': speech alignment failed: " + e.what());
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.cpu_seconds = thread_cpu_seconds() - cpu_start;

@@ -53,6 +53,7 @@ json report_json(const EvalReport& report, const EvalOptions& options) {
   if (report.timing_name == "recognised") {
     summary["word_error_rate"] = number(s.word_error_rate);
     summary["recognised_clips"] = s.recognised_clips;
+    summary["recognition_failures"] = s.recognition_failures;
   }
   summary["speech_rtf"] = number(s.speech_rtf);
   summary["speech_wall_rtf"] = number(s.speech_wall_rtf);

@@ -9,7 +9,8 @@
 //       "<method>": { "mouth_rmse_iod", "aperture_r", "bilabial_closure", "aperture_lag_ms",
 //                     "clips_with_r", "bilabial_segments" },           one per method
 //       "align_word_median_ms", "align_word_p90_ms", "word_boundaries",
-//       "word_error_rate", "recognised_clips"   timing "recognised" only (words heard, no transcript)
+//       "word_error_rate", "recognised_clips", "recognition_failures"   timing "recognised" only
+//                                        (words heard, no transcript; a failed clip's words all count)
 //       "speech_rtf", "text_rtf",        seconds of audio per second of computation (> 1: faster
 //                                        than real time)
 //       "speech_audio_seconds", "speech_seconds", "text_audio_seconds", "text_seconds",

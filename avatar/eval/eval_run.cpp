@@ -266,10 +266,14 @@ EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std:
     s.text_seconds += c.text_seconds;
   }
   s.word_boundaries = int(boundaries.size());
-  int reference_words = 0, word_errors = 0;
   for (const auto& c : clips)
-    if (c.recognised) ++s.recognised_clips, reference_words += c.reference_words, word_errors += c.word_errors;
-  if (reference_words > 0) s.word_error_rate = double(word_errors) / reference_words;
+    if (c.recognised) {
+      ++s.recognised_clips;
+      s.recognition_reference_words += c.reference_words;
+      s.recognition_word_errors += c.word_errors;
+    }
+  if (s.recognition_reference_words > 0)
+    s.word_error_rate = double(s.recognition_word_errors) / s.recognition_reference_words;
   if (!boundaries.empty()) {
     s.align_word_median_ms = median(boundaries);
     s.align_word_p90_ms = percentile(boundaries, 90.0);
@@ -344,7 +348,8 @@ EvalReport run_eval(const EvalOptions& options) {
                                                           unsigned(std::max<size_t>(chosen.size(), 1))));
   report.threads = threads;
   std::optional<speech::EspeakSynthesizer> text;
-  if (options.text_path) text.emplace();
+  // One worker process per thread, so that text_rtf never counts a wait for a worker.
+  if (options.text_path) text.emplace(speech::EspeakOptions{.max_workers = int(threads)});
   // One timing source per thread, made here so that a source that cannot start (a missing
   // acoustic model) stops the run with its message before any work.
   std::vector<std::unique_ptr<TimingSource>> sources;
@@ -357,12 +362,16 @@ EvalReport run_eval(const EvalOptions& options) {
   }
   std::vector<std::optional<ClipEval>> results(chosen.size());
   std::vector<std::string> failures(chosen.size());
+  std::vector<char> unheard(chosen.size(), 0);  // RecognitionFailed: every word missed
   std::atomic<size_t> next{0}, done{0};
   const auto worker = [&](TimingSource& source) {
     for (size_t k; (k = next++) < chosen.size();) {
       const size_t i = chosen[k];
       try {
         results[k] = evaluate_clip(clips[i], tracked.clips[i].track, models, source, text ? &*text : nullptr, options);
+      } catch (const RecognitionFailed& e) {
+        failures[k] = e.what();
+        unheard[k] = 1;
       } catch (const std::exception& e) {
         failures[k] = e.what();
       }
@@ -391,6 +400,16 @@ EvalReport run_eval(const EvalOptions& options) {
   std::sort(report.skipped.begin(), report.skipped.end(),
             [](const SkippedClip& a, const SkippedClip& b) { return a.id < b.id; });
   report.summary = summarise(report.clips, options.methods);
+  EvalSummary& s = report.summary;
+  for (size_t k = 0; k < chosen.size(); ++k)
+    if (unheard[k]) {
+      const int words = int(split_words(clips[chosen[k]].transcript()).size());
+      ++s.recognition_failures;
+      s.recognition_reference_words += words;
+      s.recognition_word_errors += words;
+    }
+  if (s.recognition_reference_words > 0)
+    s.word_error_rate = double(s.recognition_word_errors) / s.recognition_reference_words;
   return report;
 }
 

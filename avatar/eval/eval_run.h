@@ -120,9 +120,11 @@ struct EvalSummary {
   double text_audio_seconds = 0.0, text_seconds = 0.0, text_motion_cpu_seconds = 0.0;
   int word_boundaries = 0;
   // Recognition's word errors over the clips' words (substitutions + deletions + insertions
-  // over reference words), when the timing recognised the words.
+  // over reference words), when the timing recognised the words. A clip whose recognition failed
+  // (RecognitionFailed: skipped) counts every one of its words as an error.
   std::optional<double> word_error_rate;
-  int recognised_clips = 0;
+  int recognised_clips = 0, recognition_failures = 0;
+  int recognition_word_errors = 0, recognition_reference_words = 0;
 };
 
 struct EvalReport {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "avatar/common/error.h"
 #include "avatar/eval/eval_data.h"
 #include "avatar/speech/phone_timing.h"
 
@@ -31,6 +32,14 @@ struct ClipSpeech {
   // so that both runs count the same p, b and m segments (not timed).
   std::optional<std::string> recognised;
   std::optional<speech::PhoneTiming> scoring_timing;
+};
+
+// A timing source that hears the words itself (recognition) throws this when it hears none or
+// its hypothesis does not align: the clip is skipped, and its words count as recognition errors
+// (all deleted) in the word error rate.
+class RecognitionFailed : public Error {
+ public:
+  using Error::Error;
 };
 
 class TimingSource {

@@ -94,58 +94,86 @@ struct EspeakSynthesizer::Workers {
   std::vector<Worker> idle;  // each serves one call at a time; a busy one is out of this list
   int live = 0;              // idle + busy + being started: never more than max_workers
   int peak = 0;
+
+  // One worker ended (or never started): its place goes to a waiting caller.
+  void free_place() {
+    {
+      const std::lock_guard lock(mutex);
+      --live;
+    }
+    returned.notify_one();
+  }
 };
 
-EspeakSynthesizer::Worker EspeakSynthesizer::borrow_worker() const {
-  Worker worker;
-  {
-    std::unique_lock lock(workers_->mutex);
-    for (;;) {
-      while (!workers_->idle.empty() && !worker.process) {
-        worker = std::move(workers_->idle.back());
-        workers_->idle.pop_back();
-        if (worker.process->ended_while_idle()) {  // killed from outside: not this text's fault
-          worker = {};
-          --workers_->live;
+// A worker borrowed for one call. However the call ends (an answer, an eSpeak error, a dead or
+// hung worker, any exception on the way), the worker either goes back to the idle ones (keep) or
+// is ended and its place freed (the destructor): a place lost would leave every later caller
+// waiting for a worker that never comes.
+class EspeakSynthesizer::Lease {
+ public:
+  // An idle worker, a new one while fewer than max_workers live, or the next one to come back.
+  explicit Lease(const EspeakSynthesizer& owner) {
+    Workers& pool = *owner.workers_;
+    {
+      std::unique_lock lock(pool.mutex);
+      for (;;) {
+        while (!pool.idle.empty() && !worker_.process) {
+          worker_ = std::move(pool.idle.back());
+          pool.idle.pop_back();
+          if (worker_.process->ended_while_idle()) {  // killed from outside: not this text's fault
+            worker_ = {};
+            --pool.live;
+            pool.returned.notify_one();  // the place is free for whoever waits
+          }
         }
+        if (worker_.process) {
+          pool_ = owner.workers_;
+          return;
+        }
+        if (pool.live < owner.options_.max_workers) break;
+        pool.returned.wait(lock);
       }
-      if (worker.process) return worker;
-      if (workers_->live < options_.max_workers) break;
-      workers_->returned.wait(lock);
+      pool.peak = std::max(pool.peak, ++pool.live);
     }
-    workers_->peak = std::max(workers_->peak, ++workers_->live);
+    // Started outside the lock (a fork and eSpeak's start) so that returning calls are not held
+    // up. The worker's own deadline is a backstop: it times out its grandchild itself and says so.
+    try {
+      const EspeakOptions& o = owner.options_;
+      worker_.process = std::make_unique<ChildWorker>(
+          [o](WorkerChannel& channel) { serve_espeak(channel, o); }, ChildLimits{o.timeout + std::chrono::seconds(5)},
+          name_of(o.voice) + ": the worker process");
+    } catch (...) {
+      pool.free_place();
+      throw;
+    }
+    pool_ = owner.workers_;
   }
-  // Started outside the lock (a fork and eSpeak's start) so that returning calls are not held up.
-  try {
-    // The worker's own deadline is a backstop: it times out its grandchild itself and says so.
-    const ChildLimits limits{options_.timeout + std::chrono::seconds(5)};
-    worker.process = std::make_unique<ChildWorker>(
-        [options = options_](WorkerChannel& channel) { serve_espeak(channel, options); }, limits,
-        name_of(options_.voice) + ": the worker process");
-  } catch (...) {
-    drop_worker({});
-    throw;
+  ~Lease() {
+    if (!pool_) return;
+    worker_ = {};  // its destructor ends the child (outside the lock)
+    pool_->free_place();
   }
-  return worker;
-}
+  Lease(const Lease&) = delete;
+  Lease& operator=(const Lease&) = delete;
 
-void EspeakSynthesizer::return_worker(Worker worker) const {
-  if (++worker.calls >= options_.calls_per_worker) return drop_worker(std::move(worker));
-  {
-    const std::lock_guard lock(workers_->mutex);
-    workers_->idle.push_back(std::move(worker));
-  }
-  workers_->returned.notify_one();
-}
+  ChildWorker& process() { return *worker_.process; }
+  bool fresh() const { return worker_.calls == 0; }
 
-void EspeakSynthesizer::drop_worker(Worker worker) const {
-  worker = {};  // its destructor ends the child, outside the lock
-  {
-    const std::lock_guard lock(workers_->mutex);
-    --workers_->live;
+  // Back to the idle ones, or ended (by the destructor) after calls_per_worker calls.
+  void keep(int calls_per_worker) {
+    if (++worker_.calls >= calls_per_worker) return;
+    {
+      const std::lock_guard lock(pool_->mutex);
+      pool_->idle.push_back(std::move(worker_));  // a throw here leaves it to the destructor
+    }
+    const std::shared_ptr<Workers> pool = std::move(pool_);
+    pool->returned.notify_one();
   }
-  workers_->returned.notify_one();
-}
+
+ private:
+  std::shared_ptr<Workers> pool_;  // set while this lease holds a place
+  Worker worker_;
+};
 
 int EspeakSynthesizer::peak_workers() const {
   if (!workers_) return 0;
@@ -158,35 +186,30 @@ std::vector<EspeakPiece> EspeakSynthesizer::speak(const std::vector<std::string>
   const std::string request = encode_espeak_request(pieces);
   const std::string what = describe(options_.voice, pieces) + ": the worker process";
   for (int attempt = 0;; ++attempt) {
-    Worker worker = borrow_worker();
-    const bool fresh = worker.calls == 0;
+    Lease lease(*this);
+    const bool fresh = lease.fresh();
     std::string answer;
     try {
-      answer = worker.process->call(request, what);
+      answer = lease.process().call(request, what);
     } catch (const ChildEnded&) {
       // eSpeak runs in the grandchild, so a worker that ended without answering was not ended by
       // this text: killed from outside just before the call (a dying process is seen only once
-      // it can be reaped, measured: 8 of 20 calls right after a kill). One more try on a new one.
-      drop_worker(std::move(worker));
+      // it can be reaped, measured: 8 of 20 calls right after a kill). One more try on a new one
+      // (this lease ends the dead one).
       if (attempt == 0 && !fresh) continue;
       throw;
-    } catch (...) {  // it hung or failed: ended, its place freed
-      drop_worker(std::move(worker));
-      throw;
     }
-    // An error from eSpeak in the grandchild leaves the worker as it was, except on a fresh
-    // worker's first answer, which may be its own failed start (then it is dropped).
+    // A worker that hung or failed threw above and is ended by its lease. An error from eSpeak
+    // in the grandchild leaves the worker as it was, except on a fresh worker's first answer,
+    // which may be its own failed start (then it is ended too).
     std::vector<EspeakPiece> result;
     try {
       result = decode_espeak_answer(answer);
     } catch (const Error&) {
-      if (fresh)
-        drop_worker(std::move(worker));
-      else
-        return_worker(std::move(worker));
+      if (!fresh) lease.keep(options_.calls_per_worker);
       throw;
     }
-    return_worker(std::move(worker));
+    lease.keep(options_.calls_per_worker);
     return result;
   }
 }

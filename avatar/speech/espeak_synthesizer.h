@@ -13,9 +13,10 @@
 // motion synthesis just after a per-call fork took 1.2-3.7 ms, again 0.34-0.43 ms). The constructor starts
 // the first worker (20-80 ms: a fork and eSpeak's start); synthesize() borrows an idle one and
 // may run on several threads at once: a call that finds none idle starts another, up to
-// max_workers, and beyond that waits for one to come back (each call is bounded by the timeout,
-// so the wait is too). A worker that ends without answering (killed from outside) is replaced and
-// the call tried once more. Copies of a synthesizer share its workers; a moved-from one throws.
+// max_workers, and beyond that waits for one to come back (so a call may take longer than the
+// timeout: the calls ahead of it in the queue, each within its own timeout, then its own). A
+// worker that ends without answering (killed from outside) is replaced and the call tried once
+// more. Copies of a synthesizer share its workers; a moved-from one throws.
 //
 // Text: UTF-8; invalid bytes and control characters become spaces (counted in warnings). At
 // most kMaxCharacters code points per call, more is a likeness::Error (split the text; a kiosk
@@ -41,7 +42,7 @@ namespace likeness::speech {
 struct EspeakOptions {
   std::string voice = "en-us";  // an eSpeak voice name (espeak-ng --voices), e.g. "en", "en-us+f3"
   int words_per_minute = 175;   // eSpeak's rate, 80 to 450
-  std::chrono::milliseconds timeout{30000};  // per call; the child is killed after it
+  std::chrono::milliseconds timeout{30000};  // per call, once a worker serves it; the child is killed after it
   // A fresh worker process after this many calls: bounds whatever a worker might accumulate in
   // a kiosk that runs for weeks (a precaution: eSpeak's own state does not change there, the
   // calls run in grandchildren). The restart costs a fork and eSpeak's start, 20-80 ms.
@@ -83,10 +84,8 @@ class EspeakSynthesizer {
  private:
   struct Worker;   // one worker process and its call count (espeak_synthesizer.cpp)
   struct Workers;  // the idle ones and the count of live ones
+  class Lease;     // a worker borrowed for one call: back to the idle ones, or ended, never lost
   std::vector<EspeakPiece> speak(const std::vector<std::string>& pieces) const;
-  Worker borrow_worker() const;             // an idle worker, a new one under max_workers, or waits
-  void return_worker(Worker worker) const;  // back to the idle ones, or ended after calls_per_worker
-  void drop_worker(Worker worker) const;    // ends a failed one and frees its place
 
   EspeakOptions options_;
   std::shared_ptr<Workers> workers_;

@@ -176,6 +176,7 @@ struct SpeechAligner::Impl {
       const auto heard = recogniser->recognise(a.samples);
       if (heard) words = transcript_words(heard->hypothesis);
       if (words.empty()) throw Error("speech recognition found no words in " + seconds_text(a.duration()) + " of audio");
+      out.recognised = true;
     }
     out.transcript = joined(words);
     ensure_pronunciations(words, out.warnings);

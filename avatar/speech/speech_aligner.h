@@ -55,6 +55,7 @@ struct SpeechAlignment {
   PhoneTiming timing;             // covers the audio: SIL where nobody speaks
   std::vector<WordTime> words;    // in order, silences not listed
   std::string transcript;         // the words aligned (given, or recognised)
+  bool recognised = false;        // the transcript had no words, so these were recognised
   std::vector<std::string> warnings;  // e.g. words spelled out by the fallback pronunciation
   double score_gap = 0.0;  // the words' score_gap, weighted by their frames
 };

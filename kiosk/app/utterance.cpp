@@ -36,7 +36,7 @@ Utterance from_recording(const UtteranceRequest& r) {
   // The words heard drive the mouth, and recognition misses many (docs/speech-alignment.md: word
   // error rate 0.89-0.90 on GRID's sentences, 0.61 on eSpeak's clear English): the operator
   // sees what was heard and can give the transcript instead.
-  if (r.transcript.find_first_not_of(" \t\r\n") == std::string::npos)
+  if (aligned.recognised)
     aligned.warnings.push_back("no transcript given: recognised '" + aligned.transcript +
                                "' (give --transcript when that is not what the recording says)");
   return {std::move(recorded), std::move(aligned.timing), std::move(aligned.warnings)};

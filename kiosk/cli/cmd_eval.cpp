@@ -51,9 +51,10 @@ void print_summary(const eval::EvalReport& report) {
   }
   std::printf("word boundaries: median %s ms, p90 %s ms\n", figure(s.align_word_median_ms, "%.1f").c_str(),
               figure(s.align_word_p90_ms, "%.1f").c_str());
-  if (s.recognised_clips > 0)
-    std::printf("recognition without the transcript: word error rate %s over %d clips\n",
-                figure(s.word_error_rate, "%.3f").c_str(), s.recognised_clips);
+  if (s.recognised_clips + s.recognition_failures > 0)
+    std::printf("recognition without the transcript: word error rate %s over %d clips (%d of them heard nothing that aligned)\n",
+                figure(s.word_error_rate, "%.3f").c_str(), s.recognised_clips + s.recognition_failures,
+                s.recognition_failures);
   std::printf("speed (x real time): speech %s on one core (%s by wall time), text %s (its motion synthesis %s on one core)\n",
               figure(s.speech_rtf, "%.1f").c_str(), figure(s.speech_wall_rtf, "%.1f").c_str(),
               figure(s.text_rtf, "%.1f").c_str(), figure(s.text_motion_rtf, "%.0f").c_str());

@@ -141,6 +141,30 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   EXPECT_TRUE(h["summary"]["speech_rtf"].is_number());
   EXPECT_FALSE(j["summary"].contains("word_error_rate"));  // the transcript run recognises nothing
 
+  // Planted hearings over the corpus timing: the first clip heard right, the second without its
+  // first word, the third not at all (recognition failed: skipped, and its six words all count).
+  EvalOptions planted = heard;
+  planted.timing = [] {
+    struct Planted final : TimingSource {
+      std::unique_ptr<TimingSource> corpus = corpus_timing_factory()();
+      ClipSpeech timing(const EvalClip& clip, double seconds) override {
+        if (clip.id == kClips[2]) throw RecognitionFailed("clip '" + clip.id + "': planted: nothing heard");
+        ClipSpeech out = corpus->timing(clip, seconds);
+        const std::string words = clip.transcript();
+        out.recognised = clip.id == kClips[0] ? words : words.substr(words.find(' ') + 1);
+        return out;
+      }
+    };
+    return std::unique_ptr<TimingSource>(std::make_unique<Planted>());
+  };
+  planted.threads = 1;  // one source: corpus_timing_factory's sources are made on one thread
+  const nlohmann::json q = report_json(run_eval(planted), planted);
+  ASSERT_EQ(q["clips"].size(), 2u) << q["skipped"].dump(2);
+  EXPECT_EQ(q["summary"]["recognised_clips"].get<int>(), 2);
+  EXPECT_EQ(q["summary"]["recognition_failures"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(q["summary"]["word_error_rate"].get<double>(), (0.0 + 1 + 6) / 18);
+  EXPECT_EQ(q["clips"][1]["word_errors"].get<int>(), 1);
+
   for (const auto& c : j["clips"]) {
     EXPECT_EQ(c["frames"].get<int>(), 75) << c["id"];
     EXPECT_NEAR(c["synth_frames"].get<int>(), 75, 1) << c["id"];

@@ -5,8 +5,12 @@ likeness_discover_tests(kiosk_window_unit_tests LABELS unit)
 
 # kiosk/app/utterance: the text front end started early and then used.
 add_executable(kiosk_utterance_tests utterance_test.cpp)
-target_link_libraries(kiosk_utterance_tests PRIVATE likeness_utterance avatar_audio GTest::gtest_main likeness_warnings)
-target_compile_definitions(kiosk_utterance_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+target_link_libraries(kiosk_utterance_tests PRIVATE likeness_utterance GTest::gtest_main likeness_warnings)
+# A recording through the speech aligner (PocketSphinx: not a unit test, too slow for the sanitizer run).
+add_executable(kiosk_utterance_recording_tests utterance_recording_test.cpp)
+target_link_libraries(kiosk_utterance_recording_tests PRIVATE likeness_utterance avatar_audio GTest::gtest_main likeness_warnings)
+target_compile_definitions(kiosk_utterance_recording_tests PRIVATE ${LIKENESS_TEST_DEFINES})
+likeness_discover_tests(kiosk_utterance_recording_tests LABELS cpu)
 likeness_discover_tests(kiosk_utterance_tests LABELS unit cpu)
 
 # kiosk/window on an X display (CI: Xvfb, DISPLAY set by ./run test). One window test at a

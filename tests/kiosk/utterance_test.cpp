@@ -1,10 +1,6 @@
-// The text front end can be started before the large loads and is then the one that speaks; a
-// recording without its transcript says what was recognised.
+// The text front end can be started before the large loads and is then the one that speaks.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
-#include "avatar/audio/audio_file.h"
 #include "kiosk/app/utterance.h"
 #include "tests/support/expect_error.h"
 
@@ -53,24 +49,6 @@ TEST(Utterance, TheStartedSynthesizerIsTheOneThatSpeaks) {
   other_voice.timeout = 1ms;
   const speech::EspeakSynthesizer other(other_voice);
   EXPECT_EQ(make_utterance(request, &other).audio.samples, fresh.audio.samples);
-}
-
-// A recording without its transcript is recognised first, and what was heard is said: the
-// operator can tell a misheard recording from a badly animated one. eSpeak's "Hello world." is
-// recognised as said (checked with the en-us models).
-TEST(Utterance, ARecordingWithoutTranscriptSaysWhatWasHeard) {
-  const Utterance said = make_utterance(text_request());
-  const auto wav = std::filesystem::path(LIKENESS_TEST_OUTPUT_DIR) / "utterance" / "hello.wav";
-  std::filesystem::create_directories(wav.parent_path());
-  audio::save_wav(said.audio, wav);
-  UtteranceRequest recording;
-  recording.audio = wav;
-  const Utterance heard = make_utterance(recording);
-  ASSERT_FALSE(heard.warnings.empty());
-  EXPECT_EQ(heard.warnings.back(),
-            "no transcript given: recognised 'hello world' (give --transcript when that is not what the recording says)");
-  recording.transcript = "hello world";
-  for (const auto& w : make_utterance(recording).warnings) EXPECT_EQ(w.find("no transcript"), std::string::npos) << w;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <latch>
 #include <random>
 
 #include "avatar/common/error.h"
@@ -217,18 +218,20 @@ TEST(EspeakSynthesizer, LongTextAcrossPieces) {
 // Eight calls at once on a synthesizer with at most `max_workers` worker processes: each must say
 // what a serial call says, and no more workers may have been alive at once than the bound.
 void expect_concurrent_calls_agree(int max_workers) {
-  const EspeakSynthesizer bounded(EspeakOptions{.max_workers = max_workers});
   const std::vector<std::string> texts = {"Hello world.", "Peter picked a pepper.", "About a photograph.",
                                           "Bob bought a big blue balloon."};
+  // The serial answers first, so that no synthesizer starts (forks) while the threads run.
+  std::vector<SynthesizedSpeech> serial;
+  for (const auto& t : texts) serial.push_back(synthesizer().synthesize(t));
+  const EspeakSynthesizer bounded(EspeakOptions{.max_workers = max_workers});
   std::vector<std::future<SynthesizedSpeech>> running;
   for (int round = 0; round < 2; ++round)
     for (const auto& t : texts)
       running.push_back(std::async(std::launch::async, [&bounded, &t] { return bounded.synthesize(t); }));
   for (size_t k = 0; k < running.size(); ++k) {
     const SynthesizedSpeech parallel = running[k].get();
-    const SynthesizedSpeech serial = synthesizer().synthesize(texts[k % texts.size()]);
-    EXPECT_EQ(parallel.audio, serial.audio) << k;
-    EXPECT_EQ(labels(parallel), labels(serial)) << k;
+    EXPECT_EQ(parallel.audio, serial[k % texts.size()].audio) << k;
+    EXPECT_EQ(labels(parallel), labels(serial[k % texts.size()])) << k;
   }
   EXPECT_LE(bounded.peak_workers(), max_workers);
   EXPECT_GE(bounded.peak_workers(), 1);
@@ -251,10 +254,18 @@ TEST(EspeakSynthesizer, ConcurrentCallsAgreeWithSerialOnesAndKeepTheBound) {
   expect_concurrent_calls_agree(2);
   // With room for all eight the same burst starts more than two workers, so the check above
   // fails without the bound (a negative control).
+  // The calls start together (a latch) and each says a few sentences, so that they overlap
+  // even on a loaded machine.
   const EspeakSynthesizer wide(EspeakOptions{.max_workers = 8});
+  std::string text;
+  for (int k = 0; k < 6; ++k) text += "Peter picked a peck of pickled peppers. ";
+  std::latch start(8);
   std::vector<std::future<SynthesizedSpeech>> running;
   for (int k = 0; k < 8; ++k)
-    running.push_back(std::async(std::launch::async, [&wide] { return wide.synthesize("Peter picked a pepper."); }));
+    running.push_back(std::async(std::launch::async, [&] {
+      start.arrive_and_wait();
+      return wide.synthesize(text);
+    }));
   for (auto& r : running) r.get();
   EXPECT_GT(wide.peak_workers(), 2);
 }

@@ -270,9 +270,12 @@ TEST(EspeakWorker, OneWorkerServesEveryCall) {
   for (pid_t pid : workers) EXPECT_TRUE(gone(pid)) << "the synthesizer's destructor should end its worker";
 }
 
+// These tests that end workers allow one worker (max_workers = 1): a place not freed when its
+// worker ends would leave the next call waiting for ever (and ctest's timeout would fail it).
 TEST(EspeakWorker, AWorkerIsReplacedAfterItsCalls) {
   EspeakOptions options;
   options.calls_per_worker = 3;  // the constructor's check is the first call
+  options.max_workers = 1;
   const std::set<pid_t> before = children();
   std::vector<pid_t> served_by;
   {
@@ -322,7 +325,7 @@ std::set<pid_t> new_children(const std::set<pid_t>& before) {
 
 TEST(EspeakWorker, AWorkerKilledWhileIdleIsReplaced) {
   const std::set<pid_t> before = children();
-  const EspeakSynthesizer synthesizer;
+  const EspeakSynthesizer synthesizer(EspeakOptions{.max_workers = 1});
   const SynthesizedSpeech first = synthesizer.synthesize("Hello world.");
   for (int round = 0; round < 3; ++round) {
     const std::set<pid_t> workers = new_children(before);
@@ -341,6 +344,7 @@ TEST(EspeakWorker, AWorkerKilledWhileIdleIsReplaced) {
 TEST(EspeakWorker, AStoppedWorkerIsKilledAtTheBackstopAndNamesTheText) {
   EspeakOptions options;
   options.timeout = 200ms;
+  options.max_workers = 1;
   const std::set<pid_t> before = children();
   const EspeakSynthesizer synthesizer(options);
   const std::set<pid_t> workers = new_children(before);

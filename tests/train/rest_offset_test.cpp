@@ -160,7 +160,8 @@ TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
   text = good;
   text.replace(text.find("weights\n") + 8, 1, "nan ");
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:8: expected 3 finite numbers");
-  // More than the format holds: a number more on a line, a row more of weights.
+  // More than the format holds: a number more on a line (photo_mean, a row of weights), a row
+  // more of weights.
   text = good;
   text.replace(text.find("\nphoto_sd"), 0, " 0.5");
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:4: unexpected '0.5' after 3 numbers after 'photo_mean'");
