@@ -7,44 +7,17 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/text_line_reader.h"
 
 namespace likeness::motion {
 namespace {
 
 constexpr uint32_t kMaxModes = 16, kMaxBlendShapes = 4;  // the engine's compute-pass limits
 
-class LineReader {
+// The project's numeric line reader plus the basis file's counted header lines.
+class LineReader : public TextLineReader {
  public:
-  LineReader(const std::string& text, const std::string& source) : in_(text), source_(source) {}
-
-  // Next non-empty, non-comment line; throws at end of file.
-  std::string next(const char* expecting) {
-    std::string line;
-    while (std::getline(in_, line)) {
-      ++number_;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (line.empty() || line[0] == '#') continue;
-      return line;
-    }
-    fail(std::string("file ends early (truncated?) while expecting ") + expecting);
-  }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
-  }
-  // A line holds exactly what its format says: more is a damaged or different file.
-  void line_ends(std::istringstream& line, const std::string& what) const {
-    std::string extra;
-    if (line >> extra) fail("unexpected '" + extra + "' after " + what);
-  }
-  // Nothing but blank and comment lines after the last field.
-  void expect_end(const std::string& last) {
-    std::string line;
-    while (std::getline(in_, line)) {
-      ++number_;
-      if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos)
-        fail("unexpected line after " + last + " (the header's counts say the file ends there)");
-    }
-  }
+  using TextLineReader::TextLineReader;
   uint32_t keyed_count(const char* key, uint32_t limit) {
     std::istringstream line(next(key));
     std::string word;
@@ -54,11 +27,6 @@ class LineReader {
     line_ends(line, std::string("'") + key + " " + std::to_string(value) + "'");
     return static_cast<uint32_t>(value);
   }
-
- private:
-  std::istringstream in_;
-  std::string source_;
-  int number_ = 0;
 };
 
 }  // namespace

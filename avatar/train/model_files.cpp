@@ -7,39 +7,15 @@
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/common/error.h"
+#include "avatar/common/text_line_reader.h"
 
 namespace likeness::train {
 namespace {
 
-class Reader {
+// The project's numeric line reader plus this file's record shapes.
+class Reader : public TextLineReader {
  public:
-  Reader(const std::string& text, std::string source) : in_(text), source_(std::move(source)) {}
-  std::istringstream line(const char* expecting) {
-    std::string l;
-    while (std::getline(in_, l)) {
-      ++number_;
-      if (!l.empty() && l[0] != '#') return std::istringstream(l);
-    }
-    fail(std::string("file ends early (truncated?) while expecting ") + expecting);
-  }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw Error(source_ + ":" + std::to_string(number_) + ": " + why);
-  }
-  // A line holds exactly what its format says: anything after it is a damaged or different file
-  // (a mode or a point more than the header counts), not something to skip.
-  void line_ends(std::istringstream& l, const std::string& what) const {
-    std::string extra;
-    if (l >> extra) fail("unexpected '" + extra + "' after " + what);
-  }
-  // Nothing but blank and comment lines after the last record.
-  void expect_end(const std::string& last) {
-    std::string l;
-    while (std::getline(in_, l)) {
-      ++number_;
-      if (!l.empty() && l[0] != '#' && l.find_first_not_of(" \t\r") != std::string::npos)
-        fail("unexpected line after " + last + " (the header's counts say the file ends there)");
-    }
-  }
+  using TextLineReader::TextLineReader;
   long keyed(const char* key, long lo, long hi) {
     auto l = line(key);
     std::string word;
@@ -64,11 +40,6 @@ class Reader {
                                                           " finite numbers for " + what);
     line_ends(l, std::to_string(out.size()) + " numbers for " + what);
   }
-
- private:
-  std::istringstream in_;
-  std::string source_;
-  int number_ = 0;
 };
 
 void save_text(const std::filesystem::path& path, const std::string& text) {

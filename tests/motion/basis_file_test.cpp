@@ -37,6 +37,13 @@ TEST(BasisFile, RoundTrips) {
   EXPECT_EQ(back.blend_shape_count, 1u);
   EXPECT_EQ(back.names, b.names);
   EXPECT_EQ(back.fields_xyz, b.fields_xyz);
+
+  // Written on Windows (CRLF), with whitespace-only lines between records: the same basis.
+  std::string crlf;
+  for (const char c : format_basis(b)) crlf += c == '\n' ? std::string("\r\n  \t\r\n") : std::string(1, c);
+  const Basis again = parse_basis(crlf, "crlf.basis");
+  EXPECT_EQ(again.names, b.names);
+  EXPECT_EQ(again.fields_xyz, b.fields_xyz);
 }
 
 TEST(BasisFile, TooLittleIsNamed) {

@@ -169,6 +169,9 @@ TEST(ModelFiles, LandmarkModelAndAlphasRoundTrip) {
   EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", "variances 3 2 1", "variances 3 2 1 0")),
                         "unexpected '0' after 3 variances");
   const std::string landmarks = read_file(dir / "landmarks.txt");
+  std::string crlf;  // Windows line ends and blank lines between records read the same
+  for (const char c : landmarks) crlf += c == '\n' ? std::string("\r\n \r\n") : std::string(1, c);
+  EXPECT_LT((load_landmark_model(damaged("landmarks.txt", landmarks, crlf)).modes - m.modes).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", landmarks, landmarks + "mode 4\n")),
                         "unexpected line after mode 3");
   EXPECT_ERROR_CONTAINS(load_landmark_model(damaged("landmarks.txt", "points 68", "points 68 2")),
