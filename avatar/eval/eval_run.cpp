@@ -228,6 +228,12 @@ std::vector<EvalClip> select_clips(const EvalOptions& options, const EvalFolder&
   return clips;
 }
 
+// The rate from the summary's counts (clips heard and clips whose recognition failed).
+void set_word_error_rate(EvalSummary& s) {
+  if (s.recognition_reference_words > 0)
+    s.word_error_rate = double(s.recognition_word_errors) / s.recognition_reference_words;
+}
+
 }  // namespace
 
 EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std::string>& methods) {
@@ -272,8 +278,7 @@ EvalSummary summarise(const std::vector<ClipEval>& clips, const std::vector<std:
       s.recognition_reference_words += c.reference_words;
       s.recognition_word_errors += c.word_errors;
     }
-  if (s.recognition_reference_words > 0)
-    s.word_error_rate = double(s.recognition_word_errors) / s.recognition_reference_words;
+  set_word_error_rate(s);
   if (!boundaries.empty()) {
     s.align_word_median_ms = median(boundaries);
     s.align_word_p90_ms = percentile(boundaries, 90.0);
@@ -408,8 +413,7 @@ EvalReport run_eval(const EvalOptions& options) {
       s.recognition_reference_words += words;
       s.recognition_word_errors += words;
     }
-  if (s.recognition_reference_words > 0)
-    s.word_error_rate = double(s.recognition_word_errors) / s.recognition_reference_words;
+  set_word_error_rate(s);
   return report;
 }
 

@@ -11,6 +11,7 @@
 #include "calib/sim_rig.h"
 #include "calib/warp_map.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/replaced_once.h"
 #include "tests/calib/sim_fixture.h"
 
 namespace likeness::calib {
@@ -39,13 +40,6 @@ Calibration planted() {
 
 void parse_cal_json(const std::string& text) { parse_calibration(text, "cal.json"); }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
 TEST(CalibrationFile, RoundTripsEveryField) {
   const Calibration c = planted();
   const Calibration d = parse_calibration(format_calibration(c), "mem");
@@ -65,14 +59,14 @@ TEST(CalibrationFile, DamageIsRefusedWithTheField) {
   const std::string good = format_calibration(planted());
   EXPECT_ERROR_CONTAINS(parse_cal_json(good.substr(0, good.size() / 2)), "JSON error");
   EXPECT_ERROR_CONTAINS(parse_cal_json("{\"format\": \"something-else\"}"), "not a likeness calibration");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"version\": 1", "\"version\": 7")), "version 7");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"index\": 1.52", "\"index\": 0.5")), "glass.index");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"model\": \"apparent\"", "\"model\": \"wavy\"")), "glass.model");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"width\": 640", "\"width\": -3")), "projector.width");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"hash\": \"", "\"hash\": \"0")), "surface.hash");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"fx\": ", "\"fx\": \"x\", \"unused\": ")), "projector.fx");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"rotation\": [", "\"rotation\": [2.0,")), "projector.rotation");
-  EXPECT_ERROR_CONTAINS(parse_cal_json(replace(good, "\"stats\"", "\"statz\"")), "'stats' is missing");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"version\": 1", "\"version\": 7")), "version 7");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"index\": 1.52", "\"index\": 0.5")), "glass.index");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"model\": \"apparent\"", "\"model\": \"wavy\"")), "glass.model");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"width\": 640", "\"width\": -3")), "projector.width");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"hash\": \"", "\"hash\": \"0")), "surface.hash");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"fx\": ", "\"fx\": \"x\", \"unused\": ")), "projector.fx");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"rotation\": [", "\"rotation\": [2.0,")), "projector.rotation");
+  EXPECT_ERROR_CONTAINS(parse_cal_json(likeness::test::replaced_once(good, "\"stats\"", "\"statz\"")), "'stats' is missing");
 }
 
 TEST(CalibrationFile, AnotherSurfaceOrResolutionIsRefused) {

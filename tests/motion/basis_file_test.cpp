@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/expect_error.h"
+#include "tests/support/replaced_once.h"
 
 namespace likeness::motion {
 namespace {
@@ -22,11 +23,7 @@ Basis two_vertex_basis() {
 
 // The formatted text with `old` replaced by `with` (the test fails when `old` is not there).
 std::string edited(const std::string& old, const std::string& with) {
-  std::string text = format_basis(two_vertex_basis());
-  const size_t at = text.find(old);
-  EXPECT_NE(at, std::string::npos) << old;
-  if (at != std::string::npos) text.replace(at, old.size(), with);
-  return text;
+  return likeness::test::replaced_once(format_basis(two_vertex_basis()), old, with);
 }
 
 TEST(BasisFile, RoundTrips) {

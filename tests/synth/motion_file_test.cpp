@@ -11,6 +11,7 @@
 #include "avatar/synth/synthesize.h"
 #include "tests/synth/planted_synth.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/replaced_once.h"
 
 namespace likeness::synth {
 namespace {
@@ -95,11 +96,7 @@ void expect_error(const std::string& text, int line, const std::string& cause) {
 
 // The good file with the first occurrence of `from` replaced by `to`.
 std::string replaced(const std::string& from, const std::string& to) {
-  std::string text = format_motion_track(example());
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+  return likeness::test::replaced_once(format_motion_track(example()), from, to);
 }
 
 // The good file with word `word` (0 is "frame") of frame `frame`'s line set to `value`.

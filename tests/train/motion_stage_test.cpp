@@ -117,6 +117,7 @@ TEST(MotionStage, HeadMotionAloneLeavesNothingToExplain) {
 
 #include "avatar/common/atomic_file.h"
 #include "avatar/train/model_files.h"
+#include "tests/support/replaced_once.h"
 
 namespace likeness::train {
 namespace {
@@ -150,10 +151,7 @@ TEST(ModelFiles, LandmarkModelAndAlphasRoundTrip) {
   // More than the header counts is a damaged file too, not something to skip: a number more on
   // a frame, a frame more in a clip (read as the next clip's header), a clip more at the end.
   const auto damaged = [&](const std::string& from, const std::string& old, const std::string& with) {
-    std::string t = read_file(dir / from);
-    const size_t at = t.find(old);
-    EXPECT_NE(at, std::string::npos) << old;
-    t.replace(at, old.size(), with);
+    const std::string t = likeness::test::replaced_once(read_file(dir / from), old, with);
     write_file_atomically(dir / "damaged.txt", [&](std::ostream& out) { out << t; });
     return dir / "damaged.txt";
   };
