@@ -167,12 +167,19 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
     }
   }
   if (models.rest_offset) {
-    auto offset = train::predict_rest_offset(
+    const auto predicted = train::predict_rest_offset(
         *models.rest_offset, train::photo_coordinates(models.landmarks, real.shapes[size_t(real.rest_frame)]));
-    if (offset) {
-      *offset = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], *offset);
-      for (auto& [method, a] : alphas)
-        if (method != "oracle") a.rowwise() += offset->transpose();
+    if (predicted) {
+      // The photograph's lip gap starts the clip; the settling, lip opening included, follows the
+      // speech (rest_offset.h). `static` stays the rest shape at the start: it never moves.
+      const Eigen::VectorXd start = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], predicted->offset);
+      for (auto& [method, a] : alphas) {
+        if (method == "oracle") continue;
+        for (Eigen::Index f = 0; f < a.rows(); ++f) {
+          const double settled = method == "static" ? 0.0 : train::settle_weight(speech.timing, double(f) / real.fps);
+          a.row(f) += (start + settled * predicted->settle).transpose();
+        }
+      }
       out.rest_neutralised = true;
     } else {
       out.notes.push_back("the first frame is outside the training photographs' range: rest left as tracked");

@@ -25,13 +25,16 @@ class Reader : public TextLineReader {
     line_ends(l, std::string("'") + key + " " + std::to_string(v) + "'");
     return v;
   }
-  void magic(const char* expected) {
+  // Returns the file's version, 1 to `newest`.
+  int magic(const char* expected, int newest = 1) {
     auto l = line("the header");
     std::string m;
     int version = 0;
     if (!(l >> m) || m != expected) fail(std::string("not a ") + expected + " file (bad magic)");
-    if (!(l >> version) || version != 1) fail("unsupported version (this build reads version 1)");
+    if (!(l >> version) || version < 1 || version > newest)
+      fail("unsupported version (this build reads versions 1 to " + std::to_string(newest) + ")");
     line_ends(l, "the header");
+    return version;
   }
   void numbers(Eigen::Ref<Eigen::VectorXd> out, const char* what) {
     auto l = line(what);
@@ -163,7 +166,8 @@ void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& pat
   std::ostringstream out;
   out.precision(10);
   const Eigen::Index n = m.modes();
-  out << "likeness-rest-offset 1\nmodes " << n << "\nmax_z " << m.max_z << "\nphoto_mean";
+  const bool settling = m.settle_weights.size() > 0;
+  out << "likeness-rest-offset " << (settling ? 2 : 1) << "\nmodes " << n << "\nmax_z " << m.max_z << "\nphoto_mean";
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_mean[k];
   out << "\nphoto_sd";
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_sd[k];
@@ -172,12 +176,19 @@ void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& pat
     for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.weights(i, k);
     out << '\n';
   }
+  if (settling) {
+    out << "settle_weights\n";
+    for (Eigen::Index i = 0; i <= n; ++i) {
+      for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.settle_weights(i, k);
+      out << '\n';
+    }
+  }
   save_text(path, out.str());
 }
 
 RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
   Reader r(read_file(path), path.string());
-  r.magic("likeness-rest-offset");
+  const int version = r.magic("likeness-rest-offset", 2);
   const long n = r.keyed("modes", 1, 136);
   RestOffsetModel m;
   const auto keyed_numbers = [&](const char* key, Eigen::VectorXd& out) {
@@ -215,7 +226,16 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
     r.numbers(row, "a row of weights");
     m.weights.row(i) = row.transpose();
   }
-  r.expect_end("the " + std::to_string(n + 1) + " rows of weights");
+  if (version >= 2) {  // the settling, after the weights
+    if (r.line("settle_weights").str() != "settle_weights") r.fail("expected 'settle_weights'");
+    m.settle_weights.resize(n + 1, n);
+    for (long i = 0; i <= n; ++i) {
+      Eigen::VectorXd row(n);
+      r.numbers(row, "a row of settle_weights");
+      m.settle_weights.row(i) = row.transpose();
+    }
+  }
+  r.expect_end("the " + std::to_string(n + 1) + (version >= 2 ? " rows of settle_weights" : " rows of weights"));
   return m;
 }
 

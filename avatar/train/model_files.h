@@ -15,7 +15,7 @@
 //   clips C
 //   clip ID FRAMES                C blocks of FRAMES lines of N numbers
 //
-//   likeness-rest-offset 1        the photograph's expression undone (rest_offset.h)
+//   likeness-rest-offset 2        the photograph's expression undone (rest_offset.h; 1 still read)
 //   modes N
 //   max_z Z                       photographs beyond Z standard deviations are left as they are
 //   photo_mean m1 ... mN

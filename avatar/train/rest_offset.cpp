@@ -1,10 +1,12 @@
 #include "avatar/train/rest_offset.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 
 #include "avatar/common/error.h"
+#include "avatar/speech/phone_set.h"
 
 namespace likeness::train {
 
@@ -22,14 +24,16 @@ RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, do
   if (Eigen::Index(samples.size()) < n + 2)
     throw Error("rest offset: " + std::to_string(samples.size()) + " training clips for " + std::to_string(n) +
                 " modes (at least " + std::to_string(n + 2) + " needed)");
-  Eigen::MatrixXd x(Eigen::Index(samples.size()), n + 1), y(Eigen::Index(samples.size()), n);
+  const bool settling = std::all_of(samples.begin(), samples.end(), [&](const RestOffsetSample& s) { return s.settle.size() == n; });
+  Eigen::MatrixXd x(Eigen::Index(samples.size()), n + 1), y(Eigen::Index(samples.size()), settling ? 2 * n : n);
   for (size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
     if (s.photo.size() != n || s.offset.size() != n) throw Error("rest offset: samples of unequal sizes");
-    if (!s.photo.allFinite() || !s.offset.allFinite())
+    if (!s.photo.allFinite() || !s.offset.allFinite() || (settling && !s.settle.allFinite()))
       throw Error("rest offset: training sample " + std::to_string(i + 1) + " is not finite");
     x.row(Eigen::Index(i)) << s.photo.transpose(), 1.0;
-    y.row(Eigen::Index(i)) = s.offset.transpose();
+    y.row(Eigen::Index(i)).head(n) = s.offset.transpose();
+    if (settling) y.row(Eigen::Index(i)).tail(n) = s.settle.transpose();
   }
   RestOffsetModel m;
   m.photo_mean = x.leftCols(n).colwise().mean().transpose();
@@ -40,11 +44,24 @@ RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, do
   Eigen::MatrixXd normal = x.transpose() * x;
   // Shrink in units of each coordinate's spread, so the ridge means the same for every mode.
   for (Eigen::Index k = 0; k < n; ++k) normal(k, k) += ridge * double(samples.size()) * m.photo_sd[k] * m.photo_sd[k];
-  m.weights = normal.ldlt().solve(x.transpose() * y);
+  const Eigen::MatrixXd w = normal.ldlt().solve(x.transpose() * y);
+  m.weights = w.leftCols(n);
+  if (settling) m.settle_weights = w.rightCols(n);
   return m;
 }
 
-std::optional<Eigen::VectorXd> predict_rest_offset(const RestOffsetModel& model, const Eigen::VectorXd& photo) {
+double settle_weight(const speech::PhoneTiming& timing, double t) {
+  const auto spoken = [](const speech::TimedPhone& p) { return p.phone != speech::kSilence; };
+  const auto first = std::find_if(timing.phones.begin(), timing.phones.end(), spoken);
+  if (first == timing.phones.end()) return 0.0;
+  const auto last = std::find_if(timing.phones.rbegin(), timing.phones.rend(), spoken);
+  const double start = first->start, end = last->end;
+  if (t <= start) return 0.0;
+  if (t >= end) return 1.0;
+  return (t - start) / (end - start);
+}
+
+std::optional<RestOffsetPrediction> predict_rest_offset(const RestOffsetModel& model, const Eigen::VectorXd& photo) {
   const Eigen::Index n = model.modes();
   if (photo.size() != n)
     throw Error("rest offset: " + std::to_string(photo.size()) + " photo coordinates for a model of " +
@@ -53,7 +70,10 @@ std::optional<Eigen::VectorXd> predict_rest_offset(const RestOffsetModel& model,
     if (!(std::abs(photo[k] - model.photo_mean[k]) <= model.max_z * model.photo_sd[k])) return std::nullopt;
   Eigen::VectorXd row(n + 1);
   row << photo, 1.0;
-  return Eigen::VectorXd(model.weights.transpose() * row);
+  RestOffsetPrediction out;
+  out.offset = model.weights.transpose() * row;
+  out.settle = model.settle_weights.size() ? Eigen::VectorXd(model.settle_weights.transpose() * row) : Eigen::VectorXd::Zero(n);
+  return out;
 }
 
 }  // namespace likeness::train

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "avatar/common/error.h"
 #include "avatar/synth/synthesize.h"
@@ -10,20 +11,50 @@
 namespace likeness::train {
 namespace {
 
-// The clip's mean of (real alphas from the photograph's frame - synthesized), over its usable
-// frames; nothing when no frame is usable or the result is not finite.
-std::optional<Eigen::VectorXd> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
+// The clip's (real alphas from the photograph's frame - synthesized) over its usable frames,
+// fitted by least squares as offset + settle_weight(t) * settle; nothing when no frame is usable
+// or the result is not finite. A clip whose usable frames all have one weight (nothing spoken, or
+// all of them inside one silence) has no settling to measure: its settle is 0, its offset the mean.
+std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
   const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
   if (c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) return std::nullopt;
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(c.alphas.cols());
+  std::vector<Eigen::VectorXd> e;
+  std::vector<double> w;
+  for (Eigen::Index f = 0; f < frames; ++f) {
+    if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
+    e.push_back((c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose());
+    w.push_back(settle_weight(c.phones, double(f) / c.fps));
+  }
+  if (e.empty()) return std::nullopt;
+  const double n = double(e.size());
+  double w_mean = 0.0;
+  Eigen::VectorXd e_mean = Eigen::VectorXd::Zero(c.alphas.cols());
+  for (size_t i = 0; i < e.size(); ++i) w_mean += w[i] / n, e_mean += e[i] / n;
+  double sww = 0.0;
+  Eigen::VectorXd swe = Eigen::VectorXd::Zero(c.alphas.cols());
+  for (size_t i = 0; i < e.size(); ++i) sww += (w[i] - w_mean) * (w[i] - w_mean), swe += (w[i] - w_mean) * (e[i] - e_mean);
+  RestOffsetSample out;
+  out.settle = sww > 1e-9 ? Eigen::VectorXd(swe / sww) : Eigen::VectorXd::Zero(c.alphas.cols());
+  out.offset = e_mean - w_mean * out.settle;
+  if (!out.offset.allFinite() || !out.settle.allFinite()) return std::nullopt;
+  return out;
+}
+
+// The sum over the clip's usable frames of the squared distance (mode units) of the real motion
+// from the synthesis plus offset + w(t) settle; counts the frames in `frames_used`.
+double squared_error(const RestClip& c, const Eigen::MatrixXd& synthesized, const Eigen::VectorXd& offset,
+                 const Eigen::VectorXd& settle, int* frames_used) {
+  const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
+  double sum = 0.0;
   int used = 0;
   for (Eigen::Index f = 0; f < frames; ++f) {
     if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
-    sum += (c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose();
+    const Eigen::VectorXd e = (c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose();
+    sum += (e - offset - settle_weight(c.phones, double(f) / c.fps) * settle).squaredNorm();
     ++used;
   }
-  if (used == 0 || !sum.allFinite()) return std::nullopt;
-  return Eigen::VectorXd(sum / double(used));
+  *frames_used += used;
+  return sum;
 }
 
 }  // namespace
@@ -32,22 +63,25 @@ RestStageResult run_rest_stage(const std::vector<RestClip>& clips, const hmm::Mo
                                const LandmarkModel& landmarks, const std::function<void(const std::string&)>& log) {
   RestStageResult result;
   std::vector<RestOffsetSample> samples;
+  std::vector<std::pair<const RestClip*, Eigen::MatrixXd>> used;  // with its synthesis, for the rms
   for (const RestClip& c : clips) {
     synth::SynthesisOptions options;
     options.fps = c.fps;
-    std::optional<Eigen::VectorXd> offset;
+    std::optional<RestOffsetSample> sample;
+    Eigen::MatrixXd synthesized;
     try {
-      offset = clip_offset(c, synth::synthesize_motion(tied, c.phones, options).alphas);
+      synthesized = synth::synthesize_motion(tied, c.phones, options).alphas;
+      sample = clip_offset(c, synthesized);
     } catch (const Error& e) {
       log("warning: rest: " + c.id + " left out: " + e.what());
     }
-    Eigen::VectorXd photo;
-    if (offset) photo = photo_coordinates(landmarks, c.photo_shape);
-    if (!offset || !photo.allFinite()) {
+    if (sample) sample->photo = photo_coordinates(landmarks, c.photo_shape);
+    if (!sample || !sample->photo.allFinite()) {
       ++result.failed;
       continue;
     }
-    samples.push_back({std::move(photo), std::move(*offset)});
+    samples.push_back(std::move(*sample));
+    used.emplace_back(&c, std::move(synthesized));
   }
   result.clips = samples.size();
   const size_t needed = min_rest_clips(int(landmarks.modes.cols()));
@@ -58,15 +92,19 @@ RestStageResult run_rest_stage(const std::vector<RestClip>& clips, const hmm::Mo
   }
   result.model = fit_rest_offset(samples);
   double before = 0.0, after = 0.0;
-  for (const auto& s : samples) {
-    before += s.offset.squaredNorm();
-    const auto p = predict_rest_offset(*result.model, s.photo);
-    after += p ? (s.offset - *p).squaredNorm() : s.offset.squaredNorm();
+  int frames_before = 0, frames_after = 0;
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(landmarks.modes.cols());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& [clip, synthesized] = used[i];
+    before += squared_error(*clip, synthesized, none, none, &frames_before);
+    const auto p = predict_rest_offset(*result.model, samples[i].photo);
+    after += p ? squared_error(*clip, synthesized, p->offset, p->settle, &frames_after)
+               : squared_error(*clip, synthesized, none, none, &frames_after);
   }
-  result.rms_before = std::sqrt(before / double(samples.size()));
-  result.rms_after = std::sqrt(after / double(samples.size()));
+  result.rms_before = std::sqrt(before / std::max(1, frames_before));
+  result.rms_after = std::sqrt(after / std::max(1, frames_after));
   char line[200];
-  std::snprintf(line, sizeof line, "rest: %zu training clips (%zu left out); clip offsets %.4f -> %.4f (rms, mode units)",
+  std::snprintf(line, sizeof line, "rest: %zu training clips (%zu left out); frames from the synthesis %.4f -> %.4f (rms, mode units)",
                 result.clips, result.failed, result.rms_before, result.rms_after);
   log(line);
   return result;

@@ -2,11 +2,12 @@
 // Stage rest of `likeness train`: MODEL/rest_offset.txt (rest_offset.h), after the hmm stage.
 //
 // For every training clip (the hmm stage's split; the dev clips are left out so that eval on them
-// stays a held-out measure): the first usable frame's coordinates in the modes, and the mean over
-// the clip of the real alphas measured from that frame minus the alphas the tied HMMs synthesize
-// for the clip's phones (the phones stage's, with the boundary corrections applied as eval applies
-// them), over the frames the track has (lost frames left out, as eval leaves them out). A ridge
-// regression from the first to the second is the rest offset model. It runs on every `train`
+// stays a held-out measure): the first usable frame's coordinates in the modes, and the real
+// alphas measured from that frame minus the alphas the tied HMMs synthesize for the clip's phones
+// (the phones stage's, with the boundary corrections applied as eval applies them), over the
+// frames the track has (lost frames left out, as eval leaves them out), fitted per clip as an
+// offset at the start of speech plus its change by the end (rest_offset.h). Ridge regressions
+// from the first to those two are the rest offset model. It runs on every `train`
 // that names it (1.1 s for 801 clips in a release build, 45-75 s in a debug one), so it never
 // lags its inputs or the clip set.
 #include <functional>
@@ -41,7 +42,9 @@ inline size_t min_rest_clips(int modes) { return 3 * size_t(modes + 1); }
 struct RestStageResult {
   std::optional<RestOffsetModel> model;     // none with fewer than min_rest_clips usable clips
   size_t clips = 0, failed = 0;             // used; left out (synthesis refused, nothing finite)
-  double rms_before = 0.0, rms_after = 0.0;  // of the clips' offsets in mode units, fitted
+  // The training frames' distance from the synthesis (mode units), before and after the fitted
+  // offset and settling.
+  double rms_before = 0.0, rms_after = 0.0;
 };
 
 RestStageResult run_rest_stage(const std::vector<RestClip>& clips, const hmm::ModelSet& tied,

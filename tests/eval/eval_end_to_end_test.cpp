@@ -2,6 +2,7 @@
 // et al. 2006) plus planted bad files in the same folder: real tracking (cached under the build
 // tree), the real speech aligner, the committed models. It FAILS, not skips, when the data is
 // missing (a silent skip would hide a broken checkout).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -87,8 +88,8 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
 
   // The full model moves the mouth the way the speaker did: closer than the rest shape held
   // still (measured 0.027 against 0.051 IOD with the rest offset, 0.032 against 0.056 without),
-  // and its aperture rises and falls with the real one (measured r 0.35 on these three clips:
-  // docs/evaluation.md says what limits it).
+  // and its aperture rises and falls with the real one (measured r 0.85 on these three clips,
+  // 2026-12-15; docs/evaluation.md says what limits it).
   EXPECT_LT(s["full"]["mouth_rmse_iod"].get<double>(), s["static"]["mouth_rmse_iod"].get<double>());
   EXPECT_GT(s["full"]["aperture_r"].get<double>(), 0.2);
   // The aligner finds GRID's words near the corpus' boundaries (data.md: median about 10 ms).
@@ -99,22 +100,46 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   EXPECT_EQ(j["rest"], "neutralised");
   for (const auto& c : j["clips"]) EXPECT_TRUE(c["rest_neutralised"].get<bool>()) << c["id"];
 
-  // The same clips moving from the first frame as tracked: every method's alphas lose the same
-  // constant per clip, which leaves the lip opening alone (keep_lip_opening): the aperture and so
-  // its r and the bilabial closures stay, the mouth error changes.
+  // The same clips moving from the first frame as tracked. The rest offset's constant part leaves
+  // the lip opening alone (keep_lip_opening), so until the first spoken phone every method's
+  // aperture is the photograph run's, and static (which does not settle) keeps its closures; by
+  // the end of speech the settling has moved the lip opening too (rest_offset.h).
   EvalOptions photograph = options;
   photograph.neutralise_rest = false;
-  const nlohmann::json p = report_json(run_eval(photograph), photograph);
+  const EvalReport photo_report = run_eval(photograph);
+  const nlohmann::json p = report_json(photo_report, photograph);
   EXPECT_EQ(p["rest"], "photograph");
   for (const auto& c : p["clips"]) EXPECT_FALSE(c["rest_neutralised"].get<bool>()) << c["id"];
-  // And the neutralised mouth is the closer one (measured on these clips: 0.0272 against 0.0323
-  // IOD), which a wrong sign or target would undo.
+  // And the neutralised mouth is the closer one (measured on these clips: 0.0272 against 0.0324
+  // IOD for full), which a wrong sign or target would undo.
   for (const char* m : {"viseme", "monophone", "full"})
     EXPECT_LT(s[m]["mouth_rmse_iod"].get<double>(), p["summary"][m]["mouth_rmse_iod"].get<double>()) << m;
-  for (const char* m : {"viseme", "monophone", "full"})
-    EXPECT_NEAR(p["summary"][m]["aperture_r"].get<double>(), s[m]["aperture_r"].get<double>(), 1e-4) << m;
-  for (const char* m : {"static", "viseme", "monophone", "full"})
-    EXPECT_EQ(p["summary"][m]["bilabial_closure"].get<double>(), s[m]["bilabial_closure"].get<double>()) << m;
+  EXPECT_EQ(p["summary"]["static"]["bilabial_closure"].get<double>(), s["static"]["bilabial_closure"].get<double>());
+  ASSERT_EQ(photo_report.clips.size(), report.clips.size());
+  double settled = 0.0;  // the largest change of a method's aperture after speech
+  for (size_t i = 0; i < report.clips.size(); ++i) {
+    const ClipEval& neutral = report.clips[i];
+    const ClipEval& photo = photo_report.clips[i];
+    const auto spoken = [](const speech::TimedPhone& ph) { return ph.phone != "SIL"; };
+    const auto first = std::find_if(neutral.timing.phones.begin(), neutral.timing.phones.end(), spoken);
+    const auto last = std::find_if(neutral.timing.phones.rbegin(), neutral.timing.phones.rend(), spoken);
+    ASSERT_NE(first, neutral.timing.phones.end());
+    for (const char* m : {"static", "viseme", "monophone", "full"}) {
+      const auto& a = neutral.methods.at(m).aperture;
+      const auto& b = photo.methods.at(m).aperture;
+      ASSERT_EQ(a.size(), b.size()) << m;
+      for (size_t f = 0; f < a.size(); ++f) {
+        const double t = double(f) / 25.0;
+        if (t <= first->start || std::string(m) == "static")
+          EXPECT_NEAR(a[f], b[f], 1e-3) << neutral.id << " " << m << " frame " << f;
+        else if (t >= last->end)
+          settled = std::max(settled, std::abs(a[f] - b[f]));
+      }
+    }
+  }
+  // IOD; measured 0.013 on these clips, where what the linear projection leaves of the constant
+  // part along the opening is under 0.0003 (the 1e-3 above).
+  EXPECT_GT(settled, 0.005);
 
   // The speech path without the transcript: the words are recognised first, scored against the
   // align file's, and the closures are counted on the transcript's own p, b and m segments, so

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "avatar/common/atomic_file.h"
+#include "avatar/speech/phone_timing.h"
 #include "avatar/train/model_files.h"
 #include "avatar/train/rest_offset.h"
 #include "tests/support/expect_error.h"
@@ -52,7 +53,53 @@ TEST(RestOffset, RecoversAPlantedMapAndConstant) {
   const Eigen::VectorXd photo = Eigen::Vector3d(0.1, -0.2, 0.05);
   const auto predicted = predict_rest_offset(m, photo);
   ASSERT_TRUE(predicted);
-  EXPECT_LT((*predicted - (planted_map() * photo + constant)).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((predicted->offset - (planted_map() * photo + constant)).cwiseAbs().maxCoeff(), 0.005);
+  // No settling in the samples: none in the model, none predicted.
+  EXPECT_EQ(m.settle_weights.size(), 0);
+  EXPECT_EQ(predicted->settle, Eigen::VectorXd::Zero(kModes));
+}
+
+TEST(RestOffset, RecoversAPlantedSettlingBesideTheOffset) {
+  // The settling follows another map of the photograph than the offset does; with it unrelated
+  // to the photograph (the negative control) its map comes out flat.
+  Eigen::MatrixXd settle_map(kModes, kModes);
+  settle_map << 0.0, 0.0, -0.6,  //
+      0.2, 0.0, 0.0,             //
+      0.0, 0.4, 0.1;
+  const Eigen::Vector3d settle_constant(-0.01, 0.02, 0.0);
+  for (const bool related : {true, false}) {
+    std::vector<RestOffsetSample> samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 400, 21);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> unrelated(0.0, 0.1);
+    for (auto& s : samples)
+      s.settle = related ? Eigen::VectorXd(settle_map * s.photo + settle_constant)
+                         : Eigen::VectorXd(Eigen::VectorXd::NullaryExpr(kModes, [&] { return unrelated(rng); }));
+    const RestOffsetModel m = fit_rest_offset(samples, 1e-6);
+    ASSERT_EQ(m.settle_weights.rows(), kModes + 1);
+    EXPECT_LT((m.weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.02);
+    const Eigen::VectorXd photo = Eigen::Vector3d(0.1, -0.2, 0.05);
+    const auto predicted = predict_rest_offset(m, photo);
+    ASSERT_TRUE(predicted);
+    if (related) {
+      EXPECT_LT((m.settle_weights.topRows(kModes).transpose() - settle_map).cwiseAbs().maxCoeff(), 1e-3);
+      EXPECT_LT((predicted->settle - (settle_map * photo + settle_constant)).cwiseAbs().maxCoeff(), 1e-3);
+    } else {
+      EXPECT_LT(m.settle_weights.topRows(kModes).cwiseAbs().maxCoeff(), 0.1);  // the planted map reaches 0.6
+    }
+  }
+}
+
+TEST(RestOffset, SettlingRunsFromTheFirstSpokenPhoneToTheLastOnesEnd) {
+  speech::PhoneTiming t;
+  t.phones = {{"SIL", 0, 0.0, 0.5}, {"B", 0, 0.5, 0.6}, {"SIL", 0, 0.6, 0.7}, {"IH", 1, 0.7, 1.5}, {"SIL", 0, 1.5, 2.0}};
+  t.duration = 2.0;
+  EXPECT_EQ(settle_weight(t, 0.0), 0.0);
+  EXPECT_EQ(settle_weight(t, 0.5), 0.0);
+  EXPECT_NEAR(settle_weight(t, 1.0), 0.5, 1e-12);  // a pause inside the speech does not stop it
+  EXPECT_EQ(settle_weight(t, 1.5), 1.0);
+  EXPECT_EQ(settle_weight(t, 3.0), 1.0);
+  t.phones = {{"SIL", 0, 0.0, 2.0}};  // nothing spoken: nothing settles
+  EXPECT_EQ(settle_weight(t, 1.9), 0.0);
 }
 
 TEST(RestOffset, TheDefaultRidgeRecoversModesOfVeryDifferentSpreadsAndAnUnshrunkConstant) {
@@ -84,7 +131,7 @@ TEST(RestOffset, OffsetsUnrelatedToThePhotographGiveNoMap) {
   EXPECT_LT(m.weights.topRows(kModes).cwiseAbs().maxCoeff(), 0.1);  // the planted map's entries reach 0.7
   const auto predicted = predict_rest_offset(m, Eigen::Vector3d(0.2, 0.2, -0.2));
   ASSERT_TRUE(predicted);
-  EXPECT_LT(predicted->cwiseAbs().maxCoeff(), 0.03);  // what a 0.1 spread of offsets would give: up to 0.14
+  EXPECT_LT(predicted->offset.cwiseAbs().maxCoeff(), 0.03);  // what a 0.1 spread of offsets would give: up to 0.14
 }
 
 TEST(RestOffset, APhotographOutsideTheTrainingRangeIsLeftAlone) {
@@ -170,6 +217,20 @@ TEST(RestOffsetFile, RoundTripsAndNamesABadFile) {
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(text)), "bad.txt:8: unexpected '0' after 3 numbers for a row of weights");
   EXPECT_ERROR_CONTAINS(load_rest_offset(bad(good + "1 2 3\n")), "unexpected line after the 4 rows of weights");
   EXPECT_NO_THROW(load_rest_offset(bad(good + "# a comment\n\n")));
+
+  // With a settling: version 2, the settle_weights after the weights; a version-1 file (above)
+  // loads without one, a version 2 without its block is refused.
+  std::vector<RestOffsetSample> samples = planted(planted_map(), Eigen::Vector3d(0.01, 0, 0), 0.01, 50, 9);
+  for (auto& s : samples) s.settle = -0.5 * s.photo;
+  const RestOffsetModel settling = fit_rest_offset(samples);
+  save_rest_offset(settling, dir / "settling.txt");
+  const std::string v2 = read_file(dir / "settling.txt");
+  EXPECT_EQ(v2.rfind("likeness-rest-offset 2\n", 0), 0u);
+  const RestOffsetModel back2 = load_rest_offset(dir / "settling.txt");
+  EXPECT_LT((back2.settle_weights - settling.settle_weights).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(back.settle_weights.size(), 0);
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad(v2.substr(0, v2.find("settle_weights")))), "ends early");
+  EXPECT_ERROR_CONTAINS(load_rest_offset(bad("likeness-rest-offset 3\n")), "unsupported version");
 }
 
 TEST(FilesFingerprint, FollowsEveryFilesContentAndItsAbsence) {

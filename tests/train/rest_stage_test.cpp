@@ -35,7 +35,9 @@ Eigen::Matrix2d planted_map() {
 const Eigen::Vector2d kConstant(0.03, -0.02);
 
 // Frames 0 and 1 lost (garbage alphas), the photograph at frame 2 with an expression of its own.
-std::vector<RestClip> planted_clips(const LandmarkModel& lm, int count, unsigned seed, double fps = 25.0) {
+// The settling planted with `settle`: by the end of speech the offset has changed by settle * p.
+std::vector<RestClip> planted_clips(const LandmarkModel& lm, int count, unsigned seed, double fps = 25.0,
+                                    const Eigen::Matrix2d& settle = Eigen::Matrix2d::Zero()) {
   const speech::PhoneTiming timing = synth::testing::planted_timing();
   synth::SynthesisOptions at_rate;
   at_rate.fps = fps;
@@ -57,6 +59,8 @@ std::vector<RestClip> planted_clips(const LandmarkModel& lm, int count, unsigned
     // from the photograph is alphas - alphas[photo], which the stage must take.
     const Eigen::RowVector2d photograph_alphas(0.3, -0.2);
     c.alphas = (synthesized.rowwise() + offset.transpose()).rowwise() + photograph_alphas;
+    for (Eigen::Index f = 0; f < c.alphas.rows(); ++f)
+      c.alphas.row(f) += settle_weight(timing, double(f) / fps) * (settle * p).transpose();
     c.usable.assign(size_t(synthesized.rows()), true);
     c.usable[0] = c.usable[1] = false;
     c.alphas.topRows(2).setConstant(1e3);
@@ -82,6 +86,25 @@ TEST(RestStage, RecoversThePlantedMapFromTheUsableFrames) {
   EXPECT_LT(r.rms_after, 0.1 * r.rms_before);
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.back().find("rest: 40 training clips (0 left out)"), std::string::npos) << lines.back();
+}
+
+TEST(RestStage, RecoversAPlantedSettling) {
+  const LandmarkModel lm = two_mode_landmarks();
+  Eigen::Matrix2d settle;
+  settle << 0.0, -0.5,  //
+      0.3, 0.0;
+  const RestStageResult r =
+      run_rest_stage(planted_clips(lm, 40, 4, 25.0, settle), synth::testing::planted_set(), lm, [](const std::string&) {});
+  ASSERT_TRUE(r.model);
+  ASSERT_EQ(r.model->settle_weights.rows(), kModes + 1);
+  EXPECT_LT((r.model->settle_weights.topRows(kModes).transpose() - settle).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_LT((r.model->weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_LT(r.rms_after, 0.1 * r.rms_before);
+  // Without it planted, none is found (the negative control).
+  const RestStageResult flat =
+      run_rest_stage(planted_clips(lm, 40, 4), synth::testing::planted_set(), lm, [](const std::string&) {});
+  ASSERT_TRUE(flat.model);
+  EXPECT_LT(flat.model->settle_weights.topRows(kModes).cwiseAbs().maxCoeff(), 0.02);  // planted: 0.3 and 0.5
 }
 
 TEST(RestStage, SynthesizesAtEachTracksOwnRate) {
