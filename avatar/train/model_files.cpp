@@ -32,7 +32,8 @@ class Reader : public TextLineReader {
     int version = 0;
     if (!(l >> m) || m != expected) fail(std::string("not a ") + expected + " file (bad magic)");
     if (!(l >> version) || version < 1 || version > newest)
-      fail("unsupported version (this build reads versions 1 to " + std::to_string(newest) + ")");
+      fail(newest == 1 ? std::string("unsupported version (this build reads version 1)")
+                       : "unsupported version (this build reads versions 1 to " + std::to_string(newest) + ")");
     line_ends(l, "the header");
     return version;
   }

@@ -22,6 +22,7 @@
 //   photo_sd s1 ... sN
 //   fitted_to HEX                 files_fingerprint of the models it was fitted against
 //   weights                       N + 1 lines of N numbers: a row per photo coordinate, then the constant
+//   settle_weights                (version 2) N + 1 lines of N numbers, the same shape: the settling
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -258,7 +258,7 @@ TrainReport run_training(const TrainOptions& options) {
     timer.end("hmm", up_to_date);
   }
   // Stage rest: the rest offset model from the training clips (rest_stage.h). Always rerun
-  // (1.1 s in a release build): its inputs include the clip set and split, which no file date shows.
+  // (about a second in a release build): its inputs include the clip set and split, which no file date shows.
   if (wants(options, "rest")) {
     const ModelDir model{options.model_dir};
     const fs::path alphas_path = work / "alphas.txt";

@@ -24,16 +24,17 @@ RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, do
   if (Eigen::Index(samples.size()) < n + 2)
     throw Error("rest offset: " + std::to_string(samples.size()) + " training clips for " + std::to_string(n) +
                 " modes (at least " + std::to_string(n + 2) + " needed)");
-  const bool settling = std::all_of(samples.begin(), samples.end(), [&](const RestOffsetSample& s) { return s.settle.size() == n; });
-  Eigen::MatrixXd x(Eigen::Index(samples.size()), n + 1), y(Eigen::Index(samples.size()), settling ? 2 * n : n);
+  Eigen::MatrixXd x(Eigen::Index(samples.size()), n + 1), y(Eigen::Index(samples.size()), n);
+  std::vector<Eigen::Index> settled;  // the samples that measured a settling
   for (size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
-    if (s.photo.size() != n || s.offset.size() != n) throw Error("rest offset: samples of unequal sizes");
-    if (!s.photo.allFinite() || !s.offset.allFinite() || (settling && !s.settle.allFinite()))
+    if (s.photo.size() != n || s.offset.size() != n || (s.settle.size() != 0 && s.settle.size() != n))
+      throw Error("rest offset: samples of unequal sizes");
+    if (!s.photo.allFinite() || !s.offset.allFinite() || !s.settle.allFinite())
       throw Error("rest offset: training sample " + std::to_string(i + 1) + " is not finite");
     x.row(Eigen::Index(i)) << s.photo.transpose(), 1.0;
-    y.row(Eigen::Index(i)).head(n) = s.offset.transpose();
-    if (settling) y.row(Eigen::Index(i)).tail(n) = s.settle.transpose();
+    y.row(Eigen::Index(i)) = s.offset.transpose();
+    if (s.settle.size() == n) settled.push_back(Eigen::Index(i));
   }
   RestOffsetModel m;
   m.photo_mean = x.leftCols(n).colwise().mean().transpose();
@@ -41,12 +42,22 @@ RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, do
                    .transpose();
   for (Eigen::Index k = 0; k < n; ++k)
     if (!(m.photo_sd[k] > 0)) throw Error("rest offset: mode " + std::to_string(k + 1) + " does not vary over the photographs");
-  Eigen::MatrixXd normal = x.transpose() * x;
   // Shrink in units of each coordinate's spread, so the ridge means the same for every mode.
-  for (Eigen::Index k = 0; k < n; ++k) normal(k, k) += ridge * double(samples.size()) * m.photo_sd[k] * m.photo_sd[k];
-  const Eigen::MatrixXd w = normal.ldlt().solve(x.transpose() * y);
-  m.weights = w.leftCols(n);
-  if (settling) m.settle_weights = w.rightCols(n);
+  const auto solve = [&](const Eigen::MatrixXd& xs, const Eigen::MatrixXd& ys) {
+    Eigen::MatrixXd normal = xs.transpose() * xs;
+    for (Eigen::Index k = 0; k < n; ++k) normal(k, k) += ridge * double(xs.rows()) * m.photo_sd[k] * m.photo_sd[k];
+    return Eigen::MatrixXd(normal.ldlt().solve(xs.transpose() * ys));
+  };
+  m.weights = solve(x, y);
+  // The settling from the samples that measured one, when there are enough for a fit.
+  if (Eigen::Index(settled.size()) >= n + 2) {
+    Eigen::MatrixXd xs(Eigen::Index(settled.size()), n + 1), ys(Eigen::Index(settled.size()), n);
+    for (size_t j = 0; j < settled.size(); ++j) {
+      xs.row(Eigen::Index(j)) = x.row(settled[j]);
+      ys.row(Eigen::Index(j)) = samples[size_t(settled[j])].settle.transpose();
+    }
+    m.settle_weights = solve(xs, ys);
+  }
   return m;
 }
 

@@ -17,7 +17,8 @@
 // on GRID s1 the first frame's lip opening predicts the change at -0.65 correlation,
 // docs/evaluation.md). Applied, frame t's alphas gain offset + settle_weight(t) * settle (eval
 // first removes the offset's part along the lip opening, keep_lip_opening in
-// avatar/eval/eval_run.cpp, so the photograph's lip gap starts the clip and closures stay).
+// avatar/eval/eval_run.cpp, so the photograph's lip gap starts the clip and the closures stay as
+// without the offset until the speech starts; the settling then moves the lip opening too).
 //
 // Speaker-specific by construction: for another face, the coordinates mix in who the person is,
 // which is not to be undone. So a photograph whose coordinates are far outside the training
@@ -69,7 +70,8 @@ struct RestOffsetPrediction {
 double settle_weight(const speech::PhoneTiming& timing, double t);
 
 // Ridge regression on the standardised coordinates (the constant is not shrunk), of the offsets
-// and, when every sample has one, of the settling. Throws
+// and, from the samples that measured one (at least N + 2 of them, else none), of the settling.
+// Throws
 // likeness::Error with fewer samples than N + 2, samples of unequal sizes or not finite, or a
 // mode that does not vary. (rest_stage.h asks for more clips than N + 2 before it fits.)
 RestOffsetModel fit_rest_offset(const std::vector<RestOffsetSample>& samples, double ridge = 1e-3);

@@ -11,10 +11,12 @@
 namespace likeness::train {
 namespace {
 
-// The clip's (real alphas from the photograph's frame - synthesized) over its usable frames,
-// fitted by least squares as offset + settle_weight(t) * settle; nothing when no frame is usable
-// or the result is not finite. A clip whose usable frames all have one weight (nothing spoken, or
-// all of them inside one silence) has no settling to measure: its settle is 0, its offset the mean.
+// The clip's (real alphas from the photograph's frame - synthesized) over its usable frames but
+// the photograph's own (real minus itself there, whatever the offset), fitted by least squares as
+// offset + settle_weight(t) * settle; nothing when no frame is usable or the result is not
+// finite. A clip whose frames' weights hardly spread (nothing spoken, or all its usable frames
+// in one silence) has no settling to measure: its settle is left empty (the fit leaves it out of
+// the settling's map), its offset is the mean.
 std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
   const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
   if (c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) return std::nullopt;
@@ -22,6 +24,7 @@ std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::Matr
   std::vector<double> w;
   for (Eigen::Index f = 0; f < frames; ++f) {
     if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
+    if (f == c.photo_frame) continue;
     e.push_back((c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose());
     w.push_back(settle_weight(c.phones, double(f) / c.fps));
   }
@@ -34,8 +37,15 @@ std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::Matr
   Eigen::VectorXd swe = Eigen::VectorXd::Zero(c.alphas.cols());
   for (size_t i = 0; i < e.size(); ++i) sww += (w[i] - w_mean) * (w[i] - w_mean), swe += (w[i] - w_mean) * (e[i] - e_mean);
   RestOffsetSample out;
-  out.settle = sww > 1e-9 ? Eigen::VectorXd(swe / sww) : Eigen::VectorXd::Zero(c.alphas.cols());
-  out.offset = e_mean - w_mean * out.settle;
+  // Weights spread less than this (their variance) measure no settling: a clip whose usable
+  // frames cover under a tenth of its speech.
+  constexpr double kLeastSpread = 1e-3;
+  if (sww / n > kLeastSpread) {
+    out.settle = swe / sww;
+    out.offset = e_mean - w_mean * out.settle;
+  } else {
+    out.offset = e_mean;
+  }
   if (!out.offset.allFinite() || !out.settle.allFinite()) return std::nullopt;
   return out;
 }
@@ -50,6 +60,7 @@ double squared_error(const RestClip& c, const Eigen::MatrixXd& synthesized, cons
   for (Eigen::Index f = 0; f < frames; ++f) {
     if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
     const Eigen::VectorXd e = (c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose();
+    if (f == c.photo_frame) continue;
     sum += (e - offset - settle_weight(c.phones, double(f) / c.fps) * settle).squaredNorm();
     ++used;
   }

@@ -7,9 +7,9 @@
 // (the phones stage's, with the boundary corrections applied as eval applies them), over the
 // frames the track has (lost frames left out, as eval leaves them out), fitted per clip as an
 // offset at the start of speech plus its change by the end (rest_offset.h). Ridge regressions
-// from the first to those two are the rest offset model. It runs on every `train`
-// that names it (1.1 s for 801 clips in a release build, 45-75 s in a debug one), so it never
-// lags its inputs or the clip set.
+// from the first to those two are the rest offset model. It runs on every `train` that names it
+// (about a second for 801 clips in a release build, 45-75 s in a debug one), so it never lags
+// its inputs or the clip set.
 #include <functional>
 #include <optional>
 #include <string>

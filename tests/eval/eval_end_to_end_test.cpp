@@ -14,6 +14,7 @@
 #include "avatar/eval/aligner_timing.h"
 #include "avatar/eval/eval_json.h"
 #include "avatar/eval/eval_run.h"
+#include "avatar/speech/phone_set.h"
 #include "tests/support/expect_error.h"
 
 namespace likeness::eval {
@@ -120,7 +121,7 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
   for (size_t i = 0; i < report.clips.size(); ++i) {
     const ClipEval& neutral = report.clips[i];
     const ClipEval& photo = photo_report.clips[i];
-    const auto spoken = [](const speech::TimedPhone& ph) { return ph.phone != "SIL"; };
+    const auto spoken = [](const speech::TimedPhone& ph) { return ph.phone != speech::kSilence; };
     const auto first = std::find_if(neutral.timing.phones.begin(), neutral.timing.phones.end(), spoken);
     const auto last = std::find_if(neutral.timing.phones.rbegin(), neutral.timing.phones.rend(), spoken);
     ASSERT_NE(first, neutral.timing.phones.end());
@@ -129,7 +130,7 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
       const auto& b = photo.methods.at(m).aperture;
       ASSERT_EQ(a.size(), b.size()) << m;
       for (size_t f = 0; f < a.size(); ++f) {
-        const double t = double(f) / 25.0;
+        const double t = double(f) / 25.0;  // GRID's video rate, which eval scores at
         if (t <= first->start || std::string(m) == "static")
           EXPECT_NEAR(a[f], b[f], 1e-3) << neutral.id << " " << m << " frame " << f;
         else if (t >= last->end)

@@ -1,7 +1,8 @@
-// The rest offset model (train/rest_offset.h) on planted samples: a known linear map from the
-// photograph's coordinates to the clip offset is recovered, offsets that do not depend on the
-// photograph give no map (the negative control), photographs outside the training range are
-// refused, and the file round-trips and names what is wrong with a bad one.
+// The rest offset model (train/rest_offset.h) on planted samples: known linear maps from the
+// photograph's coordinates to the clip offset and to its settling are recovered, offsets and
+// settlings that do not depend on the photograph give no map (the negative controls), the
+// settling's weight follows the speech, photographs outside the training range are refused, and
+// the file (versions 1 and 2) round-trips and names what is wrong with a bad one.
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -87,6 +88,23 @@ TEST(RestOffset, RecoversAPlantedSettlingBesideTheOffset) {
       EXPECT_LT(m.settle_weights.topRows(kModes).cwiseAbs().maxCoeff(), 0.1);  // the planted map reaches 0.6
     }
   }
+}
+
+TEST(RestOffset, TheSettlingIsFittedOnTheSamplesThatMeasuredOne) {
+  // Clips that measured no settling (no spread of its weight) leave it empty: they must not pull
+  // the map toward none, and with fewer than N + 2 that measured one there is no settling at all.
+  std::vector<RestOffsetSample> samples = planted(planted_map(), Eigen::VectorXd::Zero(kModes), 0.01, 200, 31);
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (i % 2 == 0) samples[i].settle = -0.5 * samples[i].photo;
+  const RestOffsetModel half = fit_rest_offset(samples, 1e-6);
+  ASSERT_EQ(half.settle_weights.rows(), kModes + 1);
+  EXPECT_LT((half.settle_weights.topRows(kModes).transpose() + 0.5 * Eigen::MatrixXd::Identity(kModes, kModes))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-3);
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (i >= 8) samples[i].settle.resize(0);  // 4 left: fewer than N + 2 = 5
+  EXPECT_EQ(fit_rest_offset(samples).settle_weights.size(), 0);
 }
 
 TEST(RestOffset, SettlingRunsFromTheFirstSpokenPhoneToTheLastOnesEnd) {

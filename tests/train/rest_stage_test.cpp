@@ -79,8 +79,8 @@ TEST(RestStage, RecoversThePlantedMapFromTheUsableFrames) {
   ASSERT_TRUE(r.model);
   EXPECT_EQ(r.clips, 40u);
   EXPECT_EQ(r.failed, 0u);
-  // Each clip's mean includes the photograph's own frame (real minus itself: -synthesis there,
-  // about 0 in the SIL), so the offsets are the planted ones times 177/178.
+  // The photograph's own frame (real minus itself there, whatever the offset) is left out of
+  // the fit, so the offsets are the planted ones.
   EXPECT_LT((r.model->weights.topRows(kModes).transpose() - planted_map()).cwiseAbs().maxCoeff(), 0.02);
   EXPECT_LT((r.model->weights.row(kModes).transpose() - kConstant).cwiseAbs().maxCoeff(), 0.002);
   EXPECT_LT(r.rms_after, 0.1 * r.rms_before);
