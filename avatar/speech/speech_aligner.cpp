@@ -72,7 +72,6 @@ std::string joined(const std::vector<std::string>& words) {
 struct SpeechAligner::Impl {
   AlignerOptions options;
   SphinxDecoder aligner;                       // dictionary + one word per phone
-  std::unique_ptr<SphinxDecoder> recogniser;   // with the language model, made when first needed
   Lexicon lexicon;
   std::unique_ptr<EspeakSynthesizer> espeak;   // for words the dictionaries lack, when first needed
   std::map<std::string, SynthesizedSpeech> espeak_cache;
@@ -169,11 +168,13 @@ struct SpeechAligner::Impl {
     SpeechAlignment out;
     std::vector<std::string> words = transcript_words(transcript);
     if (words.empty()) {
-      if (!recogniser)
-        recogniser = std::make_unique<SphinxDecoder>(
-            SphinxModelPaths{options.acoustic_model, options.dictionary, options.language_model,
-                             options.acoustic_mllr});
-      const auto heard = recogniser->recognise(a.samples);
+      // A decoder of its own for every recognition: one kept across recordings heard the same
+      // recording differently after others (10 of GRID's 89 dev clips, docs/speech-alignment.md),
+      // and a kiosk must animate a recording the same whatever it heard before. The forced
+      // alignment's decoder showed no such memory and is kept.
+      SphinxDecoder recogniser(SphinxModelPaths{options.acoustic_model, options.dictionary, options.language_model,
+                                                options.acoustic_mllr});
+      const auto heard = recogniser.recognise(a.samples);
       if (heard) words = transcript_words(heard->hypothesis);
       if (words.empty()) throw Error("speech recognition found no words in " + seconds_text(a.duration()) + " of audio");
       out.recognised = true;

@@ -192,6 +192,17 @@ TEST_F(GridAlignment, RecognitionWithoutTranscriptGivesAnAlignedHypothesis) {
   EXPECT_GE(found, 2);
 }
 
+
+TEST_F(GridAlignment, ARecordingIsHeardTheSameWhateverWasHeardBefore) {
+  // pwaj7s heard by a fresh aligner, then again after three other clips. A recogniser kept
+  // across recordings heard it as "as the swine to trace of concern" alone and as "it as why did
+  // jay surface and" after bgbu4p, lgiz5a and pbbp5a (measured 2026-12-15).
+  const audio::Audio target = clip_audio("pwaj7s");
+  const std::string alone = SpeechAligner().align(target).transcript;
+  const SpeechAligner kept;
+  for (const char* id : {"bgbu4p", "lgiz5a", "pbbp5a"}) kept.align(clip_audio(id));
+  EXPECT_EQ(kept.align(target).transcript, alone);
+}
 TEST_F(GridAlignment, OtherClipsTranscriptsAreMostlyRefused) {
   int tried = 0, refused = 0;
   const auto ids = sample(12, 5), others = sample(12, 455);
