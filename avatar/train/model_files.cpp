@@ -172,18 +172,16 @@ void save_rest_offset(const RestOffsetModel& m, const std::filesystem::path& pat
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_mean[k];
   out << "\nphoto_sd";
   for (Eigen::Index k = 0; k < n; ++k) out << ' ' << m.photo_sd[k];
-  out << "\nfitted_to " << (m.fitted_to.empty() ? "-" : m.fitted_to) << "\nweights\n";
-  for (Eigen::Index i = 0; i <= n; ++i) {
-    for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.weights(i, k);
-    out << '\n';
-  }
-  if (settling) {
-    out << "settle_weights\n";
-    for (Eigen::Index i = 0; i <= n; ++i) {
-      for (Eigen::Index k = 0; k < n; ++k) out << (k ? " " : "") << m.settle_weights(i, k);
+  out << "\nfitted_to " << (m.fitted_to.empty() ? "-" : m.fitted_to) << '\n';
+  const auto block = [&](const char* key, const Eigen::MatrixXd& rows) {
+    out << key << '\n';
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+      for (Eigen::Index k = 0; k < rows.cols(); ++k) out << (k ? " " : "") << rows(i, k);
       out << '\n';
     }
-  }
+  };
+  block("weights", m.weights);
+  if (settling) block("settle_weights", m.settle_weights);
   save_text(path, out.str());
 }
 
@@ -220,22 +218,20 @@ RestOffsetModel load_rest_offset(const std::filesystem::path& path) {
     r.line_ends(l, "the fingerprint");
     if (m.fitted_to == "-") m.fitted_to.clear();
   }
-  if (r.line("weights").str() != "weights") r.fail("expected 'weights'");
-  m.weights.resize(n + 1, n);
-  for (long i = 0; i <= n; ++i) {
-    Eigen::VectorXd row(n);
-    r.numbers(row, "a row of weights");
-    m.weights.row(i) = row.transpose();
-  }
-  if (version >= 2) {  // the settling, after the weights
-    if (r.line("settle_weights").str() != "settle_weights") r.fail("expected 'settle_weights'");
-    m.settle_weights.resize(n + 1, n);
+  // A key line, then N + 1 rows of N numbers.
+  const auto block = [&](const std::string& key) {
+    if (r.line(key.c_str()).str() != key) r.fail("expected '" + key + "'");
+    Eigen::MatrixXd rows(n + 1, n);
+    const std::string what = "a row of " + key;
     for (long i = 0; i <= n; ++i) {
       Eigen::VectorXd row(n);
-      r.numbers(row, "a row of settle_weights");
-      m.settle_weights.row(i) = row.transpose();
+      r.numbers(row, what.c_str());
+      rows.row(i) = row.transpose();
     }
-  }
+    return rows;
+  };
+  m.weights = block("weights");
+  if (version >= 2) m.settle_weights = block("settle_weights");  // the settling, after the weights
   r.expect_end("the " + std::to_string(n + 1) + (version >= 2 ? " rows of settle_weights" : " rows of weights"));
   return m;
 }
