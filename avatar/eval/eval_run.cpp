@@ -107,8 +107,9 @@ std::vector<double> word_boundary_errors(const EvalClip& clip, const std::vector
 // is close to linear in the alphas: the lower lip's points minus the upper's along the face's
 // down axis, over the IOD; the eye points that give the axis and the IOD move little with the
 // modes). The photograph's lip gap is kept, so until the speech starts the lips close as far as
-// without the offset (the settling, applied whole, then moves the opening too: rest_offset.h): with the opening neutralised too, the dev clips' full bilabial closure fell
-// from 0.890 to 0.847 (mouth RMSE 0.0223 against 0.0239 with it kept; docs/evaluation.md).
+// without the offset (the settling, applied whole, then moves the opening too: rest_offset.h).
+// With the opening neutralised too, the dev clips' full bilabial closure fell from 0.890 to
+// 0.847 (mouth RMSE 0.0223 against 0.0239 with it kept; eighth session, docs/evaluation.md).
 Eigen::VectorXd keep_lip_opening(const train::LandmarkModel& landmarks, const Eigen::Matrix2Xd& rest,
                                  Eigen::VectorXd offset) {
   const auto modes = offset.size();

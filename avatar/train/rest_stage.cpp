@@ -11,34 +11,44 @@
 namespace likeness::train {
 namespace {
 
-// The clip's (real alphas from the photograph's frame - synthesized) over its usable frames but
-// the photograph's own (real minus itself there, whatever the offset), fitted by least squares as
-// offset + settle_weight(t) * settle; nothing when no frame is usable or the result is not
-// finite. A clip whose frames' weights hardly spread (nothing spoken, or all its usable frames
-// in one silence) has no settling to measure: its settle is left empty (the fit leaves it out of
-// the settling's map), its offset is the mean.
-std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
-  const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
-  if (c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) return std::nullopt;
+// The clip's real alphas from the photograph's frame minus the synthesis, and each one's
+// settling weight, over its usable frames but the photograph's own (real minus itself there,
+// whatever the offset).
+struct FrameErrors {
   std::vector<Eigen::VectorXd> e;
   std::vector<double> w;
+};
+FrameErrors frame_errors(const RestClip& c, const Eigen::MatrixXd& synthesized) {
+  FrameErrors out;
+  const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
   for (Eigen::Index f = 0; f < frames; ++f) {
     if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
     if (f == c.photo_frame) continue;
-    e.push_back((c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose());
-    w.push_back(settle_weight(c.phones, double(f) / c.fps));
+    out.e.push_back((c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose());
+    out.w.push_back(settle_weight(c.phones, double(f) / c.fps));
   }
-  if (e.empty()) return std::nullopt;
-  const double n = double(e.size());
+  return out;
+}
+
+// Those errors fitted by least squares as offset + w settle; nothing when no frame is usable or
+// the result is not finite. A clip whose weights hardly spread (nothing spoken, or all its usable
+// frames in one silence) has no settling to measure: its settle is left empty (the fit leaves it
+// out of the settling's map), its offset is the mean.
+std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::MatrixXd& synthesized) {
+  if (c.photo_frame < 0 || c.photo_frame >= c.alphas.rows()) return std::nullopt;
+  const FrameErrors f = frame_errors(c, synthesized);
+  if (f.e.empty()) return std::nullopt;
+  const double n = double(f.e.size());
   double w_mean = 0.0;
   Eigen::VectorXd e_mean = Eigen::VectorXd::Zero(c.alphas.cols());
-  for (size_t i = 0; i < e.size(); ++i) w_mean += w[i] / n, e_mean += e[i] / n;
+  for (size_t i = 0; i < f.e.size(); ++i) w_mean += f.w[i] / n, e_mean += f.e[i] / n;
   double sww = 0.0;
   Eigen::VectorXd swe = Eigen::VectorXd::Zero(c.alphas.cols());
-  for (size_t i = 0; i < e.size(); ++i) sww += (w[i] - w_mean) * (w[i] - w_mean), swe += (w[i] - w_mean) * (e[i] - e_mean);
+  for (size_t i = 0; i < f.e.size(); ++i)
+    sww += (f.w[i] - w_mean) * (f.w[i] - w_mean), swe += (f.w[i] - w_mean) * (f.e[i] - e_mean);
   RestOffsetSample out;
-  // Weights spread less than this (their variance) measure no settling: a clip whose usable
-  // frames cover under a tenth of its speech.
+  // The weights' variance below which a clip measures no settling: frames spread evenly over
+  // about a tenth of the speech have this much.
   constexpr double kLeastSpread = 1e-3;
   if (sww / n > kLeastSpread) {
     out.settle = swe / sww;
@@ -50,21 +60,14 @@ std::optional<RestOffsetSample> clip_offset(const RestClip& c, const Eigen::Matr
   return out;
 }
 
-// The sum over the clip's usable frames of the squared distance (mode units) of the real motion
-// from the synthesis plus offset + w(t) settle; counts the frames in `frames_used`.
+// The sum of the frames' squared distances (mode units) from offset + w settle; adds the frames
+// to `frames_used`.
 double squared_error(const RestClip& c, const Eigen::MatrixXd& synthesized, const Eigen::VectorXd& offset,
-                 const Eigen::VectorXd& settle, int* frames_used) {
-  const Eigen::Index frames = std::min(synthesized.rows(), c.alphas.rows());
+                     const Eigen::VectorXd& settle, int* frames_used) {
+  const FrameErrors f = frame_errors(c, synthesized);
   double sum = 0.0;
-  int used = 0;
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    if (!c.usable.empty() && (size_t(f) >= c.usable.size() || !c.usable[size_t(f)])) continue;
-    const Eigen::VectorXd e = (c.alphas.row(f) - c.alphas.row(c.photo_frame) - synthesized.row(f)).transpose();
-    if (f == c.photo_frame) continue;
-    sum += (e - offset - settle_weight(c.phones, double(f) / c.fps) * settle).squaredNorm();
-    ++used;
-  }
-  *frames_used += used;
+  for (size_t i = 0; i < f.e.size(); ++i) sum += (f.e[i] - offset - f.w[i] * settle).squaredNorm();
+  *frames_used += int(f.e.size());
   return sum;
 }
 
