@@ -139,7 +139,7 @@ TEST(EvalEndToEnd, ThreeSharedClipsWriteEveryFieldAndTheFullModelBeatsStatic) {
     }
   }
   // IOD; measured 0.013 on these clips, where what the linear projection leaves of the constant
-  // part along the opening is under 0.0003 (the 1e-3 above).
+  // part along the opening was 0.0002 in the frames a 1e-9 tolerance listed (hence 1e-3 above).
   EXPECT_GT(settled, 0.005);
 
   // The speech path without the transcript: the words are recognised first, scored against the
