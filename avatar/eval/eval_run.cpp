@@ -174,12 +174,15 @@ ClipEval evaluate_clip(const EvalClip& clip, const capture::ClipTrack& track, co
       // The photograph's lip gap starts the clip; the settling, lip opening included, follows the
       // speech (rest_offset.h). `static` stays the rest shape at the start: it never moves.
       const Eigen::VectorXd start = keep_lip_opening(models.landmarks, real.shapes[size_t(real.rest_frame)], predicted->offset);
+      std::vector<double> settled;  // per frame, the same for every method
+      for (const auto& [method, a] : alphas)
+        for (Eigen::Index f = Eigen::Index(settled.size()); f < a.rows(); ++f)
+          settled.push_back(train::settle_weight(speech.timing, double(f) / real.fps));
       for (auto& [method, a] : alphas) {
         if (method == "oracle") continue;
-        for (Eigen::Index f = 0; f < a.rows(); ++f) {
-          const double settled = method == "static" ? 0.0 : train::settle_weight(speech.timing, double(f) / real.fps);
-          a.row(f) += (start + settled * predicted->settle).transpose();
-        }
+        const bool settles = method != "static";
+        for (Eigen::Index f = 0; f < a.rows(); ++f)
+          a.row(f) += (start + (settles ? settled[size_t(f)] : 0.0) * predicted->settle).transpose();
       }
       out.rest_neutralised = true;
     } else {

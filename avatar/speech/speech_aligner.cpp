@@ -171,7 +171,8 @@ struct SpeechAligner::Impl {
       // A decoder of its own for every recognition: one kept across recordings heard the same
       // recording differently after others (10 of GRID's 89 dev clips, docs/speech-alignment.md),
       // and a kiosk must animate a recording the same whatever it heard before. The forced
-      // alignment's decoder showed no such memory and is kept.
+      // alignment's decoder has the same memory, far more rarely (1 dev clip in 89 differed
+      // across six runs), and is kept: a new one would cost its model load (about 1 s) per alignment.
       SphinxDecoder recogniser(SphinxModelPaths{options.acoustic_model, options.dictionary, options.language_model,
                                                 options.acoustic_mllr});
       const auto heard = recogniser.recognise(a.samples);
